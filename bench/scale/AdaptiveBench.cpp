@@ -3,8 +3,8 @@
 // RMSE against a converged reference of
 //  - uniform sampling at 4 … 64 spp (--spp N), and
 //  - adaptive sampling (--spp-max N --error E) over a ladder of E,
-// then the cheapest adaptive run whose RMSE is at most that of uniform 64 spp,
-// and its time as a fraction of uniform 64's (target: at most 0.5).
+// then the cheapest adaptive run whose RMSE is at most that of uniform 64 spp
+// (E bisected near the crossing, so the answer is not a ladder step off), and its time as a fraction of uniform 64's (target: at most 0.5).
 //
 // Time is the process CPU time of the render (all threads; the machine may be
 // shared, and CPU time is what a render costs whatever else runs), the best of
@@ -31,6 +31,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <vector>
 
 using namespace imagin;
 
@@ -188,20 +189,38 @@ int main(int argc, char **argv) {
   }
   Run best;
   std::string bestName;
+  auto adaptiveRun = [&](int sppMax, double e, Run &run) {
+    RenderOptions o = base;
+    o.sppMax = sppMax;
+    o.adaptiveError = e;
+    if (!renderRun(scene, o, &reference, img, run)) return false;
+    char name[64];
+    std::snprintf(name, sizeof name, "adaptive --spp-max %d --error %.5g", sppMax, e);
+    std::printf("%-28s %9.1f %9.3f %9.3f %10.6f\n", name, run.spp, run.cpu, run.wall, run.rmse);
+    if (run.rmse <= uniform64.rmse && (bestName.empty() || run.cpu < best.cpu)) {
+      best = run;
+      bestName = name;
+    }
+    return true;
+  };
+  const std::vector<double> ladder = {0.02, 0.01, 0.007, 0.005, 0.004, 0.0035, 0.003, 0.0025, 0.002};
   for (int sppMax : {64, 128, 256}) {
-    for (double e : {0.02, 0.01, 0.007, 0.005, 0.004, 0.0035, 0.003, 0.0025, 0.002}) {
-      RenderOptions o = base;
-      o.sppMax = sppMax;
-      o.adaptiveError = e;
+    // The ladder, then a bisection between the last E that missed the RMSE of
+    // uniform 64 spp and the first that reached it: a run that overshoots the
+    // target RMSE overstates the time adaptivity needs, by up to a ladder step.
+    double missed = 0, reached = 0;
+    for (double e : ladder) {
       Run run;
-      if (!renderRun(scene, o, &reference, img, run)) return 1;
-      char name[64];
-      std::snprintf(name, sizeof name, "adaptive --spp-max %d --error %g", sppMax, e);
-      std::printf("%-28s %9.1f %9.3f %9.3f %10.6f\n", name, run.spp, run.cpu, run.wall, run.rmse);
-      if (run.rmse <= uniform64.rmse && (bestName.empty() || run.cpu < best.cpu)) {
-        best = run;
-        bestName = name;
-      }
+      if (!adaptiveRun(sppMax, e, run)) return 1;
+      if (run.rmse > uniform64.rmse) missed = e;
+      else if (reached == 0) reached = e;
+    }
+    if (missed == 0 || reached == 0 || quick) continue;
+    for (int step = 0; step < 4; ++step) {
+      double e = std::sqrt(missed * reached);   // E spans decades: bisect its logarithm
+      Run run;
+      if (!adaptiveRun(sppMax, e, run)) return 1;
+      (run.rmse > uniform64.rmse ? missed : reached) = e;
     }
   }
   if (bestName.empty()) {
