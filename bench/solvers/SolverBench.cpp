@@ -220,12 +220,17 @@ void benchShape(const char *name, const Shape &off, const Shape &on, const std::
   std::vector<SolverCall> calls(storage.begin(), storage.begin() + recorder.count);
 
   SolverStats stats;
-  uint64_t excluded = 0, withRoots = 0;
+  uint64_t excluded = 0, withRoots = 0, firstOnly = 0;
   double roots[16];
   for (const SolverCall &c : calls) {
     excluded += certainlyNoRootInInterval(c.coeffs, c.degree, c.t0, c.t1);
     withRoots += findRootsInInterval(c.coeffs, c.degree, c.t0, c.t1, roots) > 0;
-    solveInInterval(c.coeffs, c.degree, c.t0, c.t1, roots, SolverMode::Fast, &stats);
+    if (c.firstOnly) {
+      solveFirstInInterval(c.coeffs, c.degree, c.t0, c.t1, roots, SolverMode::Fast, &stats);
+      ++firstOnly;
+    } else {
+      solveInInterval(c.coeffs, c.degree, c.t0, c.t1, roots, SolverMode::Fast, &stats);
+    }
   }
   auto replay = [&](auto &&solve) {
     const double start = threadCpuNs();
@@ -239,13 +244,19 @@ void benchShape(const char *name, const Shape &off, const Shape &on, const std::
     return (threadCpuNs() - start) / (double(reps) * std::max<size_t>(1, calls.size()));
   };
   Pair solve = bestOf(
-      [&] { return replay([&](const SolverCall &c) { return solveInInterval(c.coeffs, c.degree, c.t0, c.t1, roots, SolverMode::Fast); }); },
+      [&] {
+        return replay([&](const SolverCall &c) {
+          return c.firstOnly ? solveFirstInInterval(c.coeffs, c.degree, c.t0, c.t1, roots, SolverMode::Fast)
+                             : solveInInterval(c.coeffs, c.degree, c.t0, c.t1, roots, SolverMode::Fast);
+        });
+      },
       [&] { return replay([&](const SolverCall &c) { return findRootsInInterval(c.coeffs, c.degree, c.t0, c.t1, roots); }); });
   const double perRay = double(calls.size()) / double(rays.size());
   std::printf("%-26s shape test: sturm off %7.1f ns  on %7.1f ns  (on/off %4.2fx) | per solve (%.2f/ray, %4.1f%% with "
-              "roots, %4.1f%% excluded): fast %6.1f ns  robust %6.1f ns  (robust/fast %4.2fx)  fallback %5.2f%%\n",
+              "roots, %4.1f%% excluded, %3.0f%% nearest only): fast %6.1f ns  robust %6.1f ns  (robust/fast %4.2fx)  fallback %5.2f%%\n",
               name, shape.a, shape.b, shape.b / shape.a, perRay, 100.0 * double(withRoots) / std::max<size_t>(1, calls.size()),
-              100.0 * double(excluded) / std::max<size_t>(1, calls.size()), solve.a, solve.b, solve.b / solve.a,
+              100.0 * double(excluded) / std::max<size_t>(1, calls.size()),
+              100.0 * double(firstOnly) / std::max<size_t>(1, calls.size()), solve.a, solve.b, solve.b / solve.a,
               100.0 * double(stats.fallbacks) / double(std::max<uint64_t>(1, stats.calls)));
 }
 

@@ -126,6 +126,11 @@ bool SorShape::boxInterval(const Vec3 &o, const Vec3 &u, double rho, double z0, 
 }
 
 void SorShape::roots(const Ray &ray, double tMin, double tMax, SolverMode mode, HitList &out) const {
+  crossingsOnRay(ray, tMin, tMax, mode, false, out, nullptr);
+}
+
+void SorShape::crossingsOnRay(const Ray &ray, double tMin, double tMax, SolverMode mode, bool firstOnly,
+                              HitList &out, bool *incomplete) const {
   const Vec3 o = frame_.toLocal(ray.origin - base_);
   const Vec3 d = frame_.toLocal(ray.dir);
   const double len = length(d);
@@ -170,10 +175,16 @@ void SorShape::roots(const Ray &ray, double tMin, double tMax, SolverMode mode, 
         int deg = effectiveDegree(rest, 2);
         s[0] = 0;
         // The others lie in [0, span] and come sorted: the list stays sorted.
-        n = 1 + (deg >= 1 ? solveInInterval(rest, deg, 0, span, s + 1, mode, stats) : 0);
+        n = 1 + (deg < 1 ? 0
+                 : firstOnly ? solveFirstInInterval(rest, deg, 0, span, s + 1, mode, stats)
+                             : solveInInterval(rest, deg, 0, span, s + 1, mode, stats));
+        if (firstOnly && n > 1 && !(toT(a, s[1]) > tMin)) *incomplete = true;
       } else {
         int deg = effectiveDegree(q.c, 3);
-        n = deg >= 1 ? solveInInterval(q.c, deg, 0, span, s, mode, stats) : 0;
+        n = deg < 1 ? 0
+            : firstOnly ? solveFirstInInterval(q.c, deg, 0, span, s, mode, stats)
+                        : solveInInterval(q.c, deg, 0, span, s, mode, stats);
+        if (firstOnly && n > 0 && !(toT(a, s[0]) > tMin)) *incomplete = true;
       }
     }
     for (int i = 0; i < n; ++i) out.push_back({toT(a, s[i]), 0, uint32_t(kFirstSide + j)});
@@ -195,8 +206,17 @@ void SorShape::roots(const Ray &ray, double tMin, double tMax, SolverMode mode, 
 }
 
 bool SorShape::intersect(const Ray &ray, double tMin, double tMax, Hit &hit) const {
+  const SolverMode mode = solverModeFor(sturm_);
   HitList all;
-  roots(ray, tMin, tMax, solverModeFor(sturm_), all);
+  // Only the nearest crossing is needed: each segment's solver refines its
+  // smallest root alone. When one of those rounded onto the ray's start (so
+  // that segment's next root, not listed, could be the answer), list them all.
+  bool incomplete = false;
+  crossingsOnRay(ray, tMin, tMax, mode, mode != SolverMode::Reference, all, &incomplete);
+  if (incomplete) {
+    all.clear();
+    roots(ray, tMin, tMax, mode, all);
+  }
   for (const Hit &h : all)
     if (h.t > tMin && h.t < tMax) {
       hit = h;

@@ -57,6 +57,12 @@ public:
   enum Face : uint32_t { kBaseCap = 0, kTopCap = 1, kFirstSide = 2 };
 
 private:
+  // roots(), or with firstOnly just each segment's smallest crossing (after
+  // the exact root at the start of a ray leaving the surface); *incomplete is
+  // then set when such a crossing is not beyond tMin.
+  void crossingsOnRay(const Ray &ray, double tMin, double tMax, SolverMode mode, bool firstOnly, HitList &out,
+                      bool *incomplete) const;
+
   struct Segment {
     double z0, z1;       // heights, z0 < z1
     double p[4];         // P(w) = p0 + p1 w + p2 w^2 + p3 w^3, w = z - z0

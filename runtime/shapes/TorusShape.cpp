@@ -92,6 +92,11 @@ Bounds3 TorusShape::bounds() const {
 }
 
 int TorusShape::roots(const Ray &ray, double tMin, double tMax, SolverMode mode, double out[4]) const {
+  return crossingsOnRay(ray, tMin, tMax, mode, false, out);
+}
+
+int TorusShape::crossingsOnRay(const Ray &ray, double tMin, double tMax, SolverMode mode, bool firstOnly,
+                               double out[4]) const {
   const Vec3 o = frame_.toLocal(ray.origin - center_);
   const Vec3 d = frame_.toLocal(ray.dir);
   const double len = length(d);
@@ -163,22 +168,39 @@ int TorusShape::roots(const Ray &ray, double tMin, double tMax, SolverMode mode,
     double cubic[4];
     deflateRoot(q.c, 4, 0.0, cubic);
     s[0] = 0;
-    n = 1 + solveInInterval(cubic, 3, 0, length, s + 1, mode, stats);
+    n = 1 + (firstOnly ? solveFirstInInterval(cubic, 3, 0, length, s + 1, mode, stats)
+                       : solveInInterval(cubic, 3, 0, length, s + 1, mode, stats));
   } else {
-    n = solveInInterval(q.c, 4, 0, length, s, mode, stats);
+    n = firstOnly ? solveFirstInInterval(q.c, 4, 0, length, s, mode, stats)
+                  : solveInInterval(q.c, 4, 0, length, s, mode, stats);
   }
   for (int i = 0; i < n; ++i) out[i] = (lo + s[i]) / len;
   return n;
 }
 
 bool TorusShape::intersect(const Ray &ray, double tMin, double tMax, Hit &hit) const {
+  const SolverMode mode = solverModeFor(sturm_);
   double t[4];
-  int n = roots(ray, tMin, tMax, solverModeFor(sturm_), t);
-  for (int i = 0; i < n; ++i)
-    if (t[i] > tMin && t[i] < tMax) {
+  // Only the nearest crossing is needed: the solver refines that root alone
+  // (with, for a ray leaving the surface, the exact root at its start).
+  int n = crossingsOnRay(ray, tMin, tMax, mode, true, t);
+  for (int i = 0; i < n; ++i) {
+    if (t[i] >= tMax) return false;   // the others lie further still
+    if (t[i] > tMin) {
       hit = {t[i], 0, 0};
       return true;
     }
+  }
+  // Every root listed lies at tMin (rounded onto the ray's start): the next
+  // one is not in that short list, so ask for all of them.
+  if (n > 0) {
+    n = crossingsOnRay(ray, tMin, tMax, mode, false, t);
+    for (int i = 0; i < n; ++i)
+      if (t[i] > tMin && t[i] < tMax) {
+        hit = {t[i], 0, 0};
+        return true;
+      }
+  }
   return false;
 }
 

@@ -41,6 +41,10 @@ public:
   int roots(const Ray &ray, double tMin, double tMax, SolverMode mode, double roots[4]) const;
 
 private:
+  // roots(), or with firstOnly just the smallest crossing (preceded by the
+  // exact root at the start of a ray leaving the surface).
+  int crossingsOnRay(const Ray &ray, double tMin, double tMax, SolverMode mode, bool firstOnly, double out[4]) const;
+
   Vec3 center_;
   Frame frame_;        // z along the normal
   double R_, r_;

@@ -3,62 +3,21 @@
 // own computation: no absolute epsilon.
 #include "runtime/solvers/FastInterval.h"
 
-#include "runtime/solvers/Polynomial.h"
+#include "runtime/solvers/FastKernels.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace imagin {
 namespace {
 
-constexpr double kEps = std::numeric_limits<double>::epsilon();
-// A discriminant closer to zero than this many rounding units (squared: the
-// fma-corrected discriminant is accurate to eps^2 of its terms) of its terms
-// could have the other sign.
-constexpr double kDiscriminantUnits = 64;
-// p at an approximate critical point must clear its rounding bound by this
-// factor: the critical point is off by a few ulps, and near a flat extremum
-// that could hide a pair of roots only where p is within ~its bound of zero.
-constexpr double kCriticalUnits = 4;
-// Halley from the false-position point of a monotone bracket converges in 2
-// or 3 steps; a bisection step is taken whenever it leaves the bracket (the
-// cap is a safety net only).
-constexpr int kMaxNewtonSteps = 40;
-
-// Horner on a fixed degree (unrolled by the compiler) with Higham's running
-// error bound, exactly as evaluateWithBound (Polynomial.h) computes it.
-template <int N> inline PolynomialValue<double> evaluateFixed(const double *c, double t) {
-  double y = c[N], dy = 0, mu = std::fabs(y) * 0.5;
-  const double at = std::fabs(t);
-  for (int i = N - 1; i >= 0; --i) {
-    dy = dy * t + y;
-    y = y * t + c[i];
-    mu = mu * at + std::fabs(y);
-  }
-  return {y, dy, kEps * (2 * mu - std::fabs(y))};
-}
-
-// -1, +1, or 0 when |value| is within `units` times its rounding bound.
-inline int signBeyond(const PolynomialValue<double> &v, double units) {
-  if (!(std::fabs(v.value) > units * v.errorBound)) return 0;   // also NaN and overflow (inf <= inf)
-  return v.value > 0 ? 1 : -1;
-}
-
-// The discriminant b^2 - 4ac accurate to eps^2 of its terms (Kahan: the
-// products' rounding errors recovered by fma). ambiguous when its sign is not
-// certain.
-inline double kahanDiscriminant(double a, double b, double c, bool &ambiguous) {
-  const double bb = b * b, bbError = std::fma(b, b, -bb);
-  const double ac4 = 4 * a * c, acError = std::fma(4 * a, c, -ac4);
-  const double disc = (bb - ac4) + (bbError - acError);
-  if (!(std::fabs(disc) > kDiscriminantUnits * kEps * kEps * (bb + std::fabs(ac4)))) ambiguous = true;
-  return disc;
-}
+using namespace fast;
 
 int quadraticInInterval(double a, double b, double c, double t0, double t1, double *roots, bool &trusted) {
   // Far outside the unit range b^2 and 4ac would overflow or underflow: scale
   // all three by a power of two (exact; the roots do not change).
-  const double largest = std::fmax(std::fabs(a), std::fmax(std::fabs(b), std::fabs(c)));
+  const double largest = std::max(std::fabs(a), std::max(std::fabs(b), std::fabs(c)));
   if (largest > 0x1p480 || largest < 0x1p-480) {
     const int e = std::ilogb(largest);
     a = std::ldexp(a, -e);
@@ -70,7 +29,7 @@ int quadraticInInterval(double a, double b, double c, double t0, double t1, doub
     }
   }
   bool ambiguous = false;
-  const double disc = kahanDiscriminant(a, b, c, ambiguous);
+  const double disc = accurateDiscriminant(a, b, c, ambiguous);
   if (ambiguous) {   // a tangent (double root) or a near miss: the robust path decides
     trusted = false;
     return 0;
@@ -86,39 +45,12 @@ int quadraticInInterval(double a, double b, double c, double t0, double t1, doub
   return n;
 }
 
-// The root of the cubic in [lo, hi], where p is monotonic and changes sign
-// (p(lo) = fLo has sign sLo). Halley's iteration (cubic convergence: from the
-// false-position point, typically two steps and a confirming evaluation,
-// against four or five for Newton), kept in the bracket by bisection.
-double monotoneRoot(const double *c, double lo, double hi, double fLo, double fHi, int sLo, double floorWidth,
-                    bool &converged) {
-  double x = lo + (hi - lo) * (fLo / (fLo - fHi));
-  if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
-  for (int step = 0; step < kMaxNewtonSteps; ++step) {
-    const PolynomialValue<double> v = evaluateFixed<3>(c, x);
-    if (std::fabs(v.value) <= v.errorBound) return x;   // p(x) is zero in this precision
-    if ((v.value > 0) == (sLo > 0)) lo = x; else hi = x;
-    const double width = hi - lo;
-    if (width <= 2 * kEps * std::fmax(std::fabs(lo), std::fabs(hi)) || width <= floorWidth) return lo + 0.5 * width;
-    // p''(x) of the cubic, for Halley's step 2 f f' / (2 f'^2 - f f'').
-    const double second = 6 * c[3] * x + 2 * c[2];
-    const double denominator = 2 * v.derivative * v.derivative - v.value * second;
-    double next = denominator != 0 ? x - 2 * v.value * v.derivative / denominator : lo + 0.5 * width;
-    if (!(next > lo && next < hi)) next = lo + 0.5 * width;
-    // A step below two ulps of the root: converged.
-    if (std::fabs(next - x) <= 2 * kEps * std::fabs(x)) return next;
-    x = next;
-  }
-  converged = false;
-  return x;
-}
-
 int cubicInInterval(const double *c, double t0, double t1, double *roots, bool &trusted) {
   // Critical points: p'(t) = 3 c3 t^2 + 2 c2 t + c1 = A t^2 + 2 B t + C, whose
   // quarter discriminant B^2 - A C is Kahan's with (a, b, c) = (A, 2B, C) / 4.
   const double A = 3 * c[3], B = c[2], C = c[1];
   bool ambiguous = false;
-  const double disc = 0.25 * kahanDiscriminant(A, 2 * B, C, ambiguous);
+  const double disc = quarterDiscriminant(A, B, C, ambiguous);
   if (ambiguous) {   // an inflection with a (nearly) horizontal tangent
     trusted = false;
     return 0;
@@ -127,18 +59,17 @@ int cubicInInterval(const double *c, double t0, double t1, double *roots, bool &
   int m = 0;
   points[m++] = t0;
   if (disc > 0) {
-    const double q = -(B + std::copysign(std::sqrt(disc), B));
-    double e0 = q / A, e1 = C / q;
-    if (e0 > e1) std::swap(e0, e1);
+    double e0, e1;
+    quadraticPair(A, B, C, disc, e0, e1);
     if (e0 > t0 && e0 < t1) points[m++] = e0;
     if (e1 > t0 && e1 < t1) points[m++] = e1;
   }
   points[m++] = t1;
 
-  PolynomialValue<double> values[4];
+  Value values[4];
   int signs[4];
   for (int j = 0; j < m; ++j) {
-    values[j] = evaluateFixed<3>(c, points[j]);
+    values[j] = evaluate<3>(c, points[j]);
     // The interval ends need only beat rounding; the approximate critical
     // points a little more (see kCriticalUnits).
     signs[j] = signBeyond(values[j], j == 0 || j == m - 1 ? 1 : kCriticalUnits);
@@ -147,12 +78,12 @@ int cubicInInterval(const double *c, double t0, double t1, double *roots, bool &
       return 0;
     }
   }
-  const double floorWidth = kEps * std::fmax(std::fabs(t0), std::fabs(t1));
+  const double floorWidth = kEps * std::max(std::fabs(t0), std::fabs(t1));
   int n = 0;
   bool converged = true;
   for (int j = 0; j + 1 < m; ++j)
     if (signs[j] != signs[j + 1])
-      roots[n++] = monotoneRoot(c, points[j], points[j + 1], values[j].value, values[j + 1].value, signs[j],
+      roots[n++] = monotoneRoot<3>(c, points[j], points[j + 1], values[j].value, values[j + 1].value, signs[j],
                                 floorWidth, converged);
   if (!converged) trusted = false;
   return n;

@@ -4,6 +4,7 @@
 #include "runtime/solvers/ClosedForm.h"
 #include "runtime/solvers/DoubleDouble.h"
 #include "runtime/solvers/FastInterval.h"
+#include "runtime/solvers/FirstRoot.h"
 #include "runtime/solvers/IntervalRoots.h"
 #include "runtime/solvers/Polynomial.h"
 
@@ -26,7 +27,7 @@ SolverStats &threadSolverStats() {
 namespace {
 thread_local SolverRecorder *tRecorder = nullptr;
 
-void record(const double *coeffs, int degree, double t0, double t1) {
+void record(const double *coeffs, int degree, double t0, double t1, bool firstOnly) {
   SolverRecorder &r = *tRecorder;
   if (r.count >= r.capacity || degree < 0 || degree > kSolverCallMaxDegree) return;
   SolverCall &c = r.calls[r.count++];
@@ -34,6 +35,7 @@ void record(const double *coeffs, int degree, double t0, double t1) {
   c.degree = degree;
   c.t0 = t0;
   c.t1 = t1;
+  c.firstOnly = firstOnly;
 }
 } // namespace
 
@@ -55,7 +57,7 @@ int referenceRootsInInterval(const double *coeffs, int degree, double t0, double
 
 int solveInInterval(const double *coeffs, int degree, double t0, double t1, double *roots,
                     SolverMode mode, SolverStats *stats) {
-  if (tRecorder) record(coeffs, degree, t0, t1);
+  if (tRecorder) record(coeffs, degree, t0, t1, false);
   if (mode == SolverMode::Reference) return referenceRootsInInterval(coeffs, degree, t0, t1, roots);
   if (mode == SolverMode::Fast && degree >= 0 && degree <= 4) {
     if (stats) ++stats->calls;
@@ -78,6 +80,24 @@ int solveInInterval(const double *coeffs, int degree, double t0, double t1, doub
     if (stats) ++stats->fallbacks;
   }
   return findRootsInInterval(coeffs, degree, t0, t1, roots);
+}
+
+int solveFirstInInterval(const double *coeffs, int degree, double t0, double t1, double *root, SolverMode mode,
+                         SolverStats *stats) {
+  if (tRecorder) record(coeffs, degree, t0, t1, true);
+  if (mode == SolverMode::Fast && degree >= 0 && degree <= 4) {
+    if (stats) ++stats->calls;
+    bool trusted = false;
+    const int found = solveFirstFastInInterval(coeffs, effectiveDegree(coeffs, degree), t0, t1, root, &trusted);
+    if (trusted) return found;
+    if (stats) ++stats->fallbacks;
+  }
+  double all[kMaxPolynomialDegree];
+  const int n = mode == SolverMode::Reference ? referenceRootsInInterval(coeffs, degree, t0, t1, all)
+                                              : findRootsInInterval(coeffs, degree, t0, t1, all);
+  if (n == 0) return 0;
+  *root = all[0];
+  return 1;
 }
 
 } // namespace imagin

@@ -5,7 +5,8 @@
 //              quadratic; the cubic by its closed-form critical points and
 //              Newton on the monotone pieces); degree 4: the Bernstein
 //              exclusion (IntervalRoots.h: no root proven, no solve), then
-//              Ferrari (ClosedForm.h). Each when it says it is trustworthy,
+//              Ferrari (ClosedForm.h); solveFirstInInterval (the smallest
+//              root only): FirstRoot.h for degrees 1 to 4. Each when it says it is trustworthy,
 //              else the robust path (counted in SolverStats::fallbacks);
 //              degree > 4 always goes robust.
 //   Robust     recursive-derivative isolation in double (`sturm on`).
@@ -46,6 +47,7 @@ struct SolverCall {
   double coeffs[kSolverCallMaxDegree + 1];
   int degree;
   double t0, t1;
+  bool firstOnly = false;   // asked through solveFirstInInterval
 };
 struct SolverRecorder {
   SolverCall *calls = nullptr;
@@ -55,6 +57,14 @@ void setThreadSolverRecorder(SolverRecorder *recorder);
 
 int solveInInterval(const double *coeffs, int degree, double t0, double t1, double *roots,
                     SolverMode mode, SolverStats *stats = nullptr);
+
+// Only the smallest root in [t0, t1] (what an intersection test needs):
+// returns 1 with *root set, or 0. Fast: FirstRoot.h, which walks the
+// monotone pieces from t0 and refines only that root (degrees 1 to 4),
+// falling back to the robust path when not trusted; Robust and Reference:
+// the first of the full list, exactly as solveInInterval gives it.
+int solveFirstInInterval(const double *coeffs, int degree, double t0, double t1, double *root, SolverMode mode,
+                         SolverStats *stats = nullptr);
 
 // The process-wide choice of the tracer's high-precision reference mode (the
 // stress suite renders each scene once normally and once with this on). Set

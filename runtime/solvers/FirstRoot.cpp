@@ -1,0 +1,215 @@
+// The smallest root inside [t0, t1], walking the monotone pieces lazily (see
+// FirstRoot.h). Every "is it zero" decision compares with the rounding-error
+// bound of the value's own computation: no absolute epsilon.
+#include "runtime/solvers/FirstRoot.h"
+
+#include "runtime/solvers/FastKernels.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace imagin {
+namespace {
+
+using namespace fast;
+
+// The walk over the monotone pieces of p (degree N) from t0: `start` is the
+// first piece's left end with its value and sign, and each call to next(x)
+// hands the next critical point (or t1, last) in increasing order. The first
+// piece whose ends differ in sign holds the answer.
+template <int N> struct FirstRootWalk {
+  const double *c;
+  double floorWidth;
+  double left, leftValue;
+  int leftSign;
+  bool trusted = true, found = false;
+  double root = 0;
+
+  // x is a critical point (isEnd false: its sign must clear kCriticalUnits
+  // times its bound) or t1 (isEnd true). Returns true when the walk is over
+  // (a root found, or a decision too close to call).
+  bool next(double x, bool isEnd) {
+    const Value v = evaluate<N>(c, x);
+    const int s = signBeyond(v, isEnd ? 1 : kCriticalUnits);
+    if (s == 0) {   // a root at t1, a tangent or a double root: the robust path lists those
+      trusted = false;
+      return true;
+    }
+    if (s != leftSign) {
+      bool converged = true;
+      root = monotoneRoot<N>(c, left, x, leftValue, v.value, leftSign, floorWidth, converged);
+      trusted = converged;
+      found = true;
+      return true;
+    }
+    left = x;
+    leftValue = v.value;
+    return false;
+  }
+};
+
+template <int N> bool startWalk(FirstRootWalk<N> &walk, const double *c, double t0, double t1) {
+  walk.c = c;
+  walk.floorWidth = kEps * std::max(std::fabs(t0), std::fabs(t1));
+  const Value v = evaluate<N>(c, t0);
+  walk.left = t0;
+  walk.leftValue = v.value;
+  walk.leftSign = signBeyond(v, 1);
+  if (walk.leftSign == 0) walk.trusted = false;   // a root at t0
+  return walk.leftSign != 0;
+}
+
+int finish(const FirstRootWalk<3> &w, double *root, bool &trusted) {
+  trusted = w.trusted;
+  if (!w.trusted || !w.found) return 0;
+  *root = w.root;
+  return 1;
+}
+
+int quadraticFirst(double a, double b, double c, double t0, double t1, double *root, bool &trusted) {
+  // Far outside the unit range b^2 and 4ac would overflow or underflow: scale
+  // all three by a power of two (exact; the roots do not change).
+  const double largest = std::max(std::fabs(a), std::max(std::fabs(b), std::fabs(c)));
+  if (largest > 0x1p480 || largest < 0x1p-480) {
+    const int e = std::ilogb(largest);
+    a = std::ldexp(a, -e);
+    b = std::ldexp(b, -e);
+    c = std::ldexp(c, -e);
+    if (a == 0) {
+      trusted = false;
+      return 0;
+    }
+  }
+  bool ambiguous = false;
+  const double disc = accurateDiscriminant(a, b, c, ambiguous);
+  if (ambiguous) {   // a tangent (double root) or a near miss: the robust path decides
+    trusted = false;
+    return 0;
+  }
+  if (disc < 0) return 0;
+  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+  double r0 = q / a, r1 = c / q;
+  if (r0 > r1) std::swap(r0, r1);
+  if (r0 >= t0 && r0 <= t1) {
+    *root = r0;
+    return 1;
+  }
+  if (r1 >= t0 && r1 <= t1) {
+    *root = r1;
+    return 1;
+  }
+  return 0;
+}
+
+int cubicFirst(const double *c, double t0, double t1, double *root, bool &trusted) {
+  FirstRootWalk<3> walk;
+  if (!startWalk(walk, c, t0, t1)) return finish(walk, root, trusted);
+  // Critical points: the roots of p' = A t^2 + 2 B t + C.
+  const double A = 3 * c[3], B = c[2], C = c[1];
+  bool ambiguous = false;
+  const double disc = quarterDiscriminant(A, B, C, ambiguous);
+  if (ambiguous) {   // an inflection with a (nearly) horizontal tangent
+    trusted = false;
+    return 0;
+  }
+  if (disc > 0) {
+    double e0, e1;
+    quadraticPair(A, B, C, disc, e0, e1);
+    if (e0 > t0 && e0 < t1 && walk.next(e0, false)) return finish(walk, root, trusted);
+    if (e1 > t0 && e1 < t1 && walk.next(e1, false)) return finish(walk, root, trusted);
+  }
+  walk.next(t1, true);
+  return finish(walk, root, trusted);
+}
+
+int quarticFirst(const double *c, double t0, double t1, double *root, bool &trusted) {
+  FirstRootWalk<4> walk;
+  auto done = [&] {
+    trusted = walk.trusted;
+    if (!walk.trusted || !walk.found) return 0;
+    *root = walk.root;
+    return 1;
+  };
+  if (!startWalk(walk, c, t0, t1)) return done();
+  // p' (a cubic) and the pieces on which it is monotonic, split at the roots
+  // of p'' = A t^2 + 2 B t + C.
+  const double d[4] = {c[1], 2 * c[2], 3 * c[3], 4 * c[4]};
+  const double A = 3 * d[3], B = d[2], C = d[1];
+  bool ambiguous = false;
+  const double disc = quarterDiscriminant(A, B, C, ambiguous);
+  if (ambiguous) {
+    trusted = false;
+    return 0;
+  }
+  double points[3];
+  int m = 0;
+  if (disc > 0) {
+    double e0, e1;
+    quadraticPair(A, B, C, disc, e0, e1);
+    if (e0 > t0 && e0 < t1) points[m++] = e0;
+    if (e1 > t0 && e1 < t1) points[m++] = e1;
+  }
+  points[m++] = t1;
+  // Walk the pieces of p'; where p' changes sign, its root is the next
+  // critical point of p, handed to the walk over p.
+  double dLeft = t0;
+  Value dv = evaluate<3>(d, t0);
+  int dSign = signBeyond(dv, 1);
+  if (dSign == 0) {   // p is flat at t0: whether it turns just inside is not certain
+    trusted = false;
+    return 0;
+  }
+  const double floorWidth = walk.floorWidth;
+  for (int j = 0; j < m; ++j) {
+    const double x = points[j];
+    const bool isEnd = j == m - 1;
+    const Value w = evaluate<3>(d, x);
+    const int s = signBeyond(w, isEnd ? 1 : kCriticalUnits);
+    if (s == 0) {
+      trusted = false;
+      return 0;
+    }
+    if (s != dSign) {
+      bool converged = true;
+      const double critical = monotoneRoot<3>(d, dLeft, x, dv.value, w.value, dSign, floorWidth, converged);
+      if (!converged) {
+        trusted = false;
+        return 0;
+      }
+      if (critical > walk.left && critical < t1 && walk.next(critical, false)) return done();
+    }
+    dLeft = x;
+    dv = w;
+    dSign = s;
+  }
+  walk.next(t1, true);
+  return done();
+}
+
+} // namespace
+
+int solveFirstFastInInterval(const double *coeffs, int degree, double t0, double t1, double *root, bool *trusted) {
+  bool good = true;
+  int n = 0;
+  bool usable = degree >= 0 && degree <= 4 && std::isfinite(t0) && std::isfinite(t1) && t0 <= t1;
+  for (int i = 0; usable && i <= degree; ++i) usable = std::isfinite(coeffs[i]);
+  if (!usable || (degree >= 1 && coeffs[degree] == 0)) {
+    good = false;
+  } else if (degree == 0) {
+    good = coeffs[0] != 0;   // the zero polynomial has no answer to give
+  } else if (degree == 1) {
+    const double r = -coeffs[0] / coeffs[1];
+    if (!std::isfinite(r)) good = false;
+    else if (r >= t0 && r <= t1) *root = r, n = 1;
+  } else if (degree == 2) {
+    n = quadraticFirst(coeffs[2], coeffs[1], coeffs[0], t0, t1, root, good);
+  } else if (degree == 3) {
+    n = cubicFirst(coeffs, t0, t1, root, good);
+  } else {
+    n = quarticFirst(coeffs, t0, t1, root, good);
+  }
+  if (trusted) *trusted = good;
+  return good ? n : 0;
+}
+
+} // namespace imagin
