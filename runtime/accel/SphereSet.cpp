@@ -2,6 +2,7 @@
 // binary tree collapsed into the wide one) and queries.
 #include "runtime/accel/SphereSet.h"
 
+#include "runtime/accel/SphereSetAvx2.h"
 #include "runtime/accel/WideBvhTraversal.h"
 
 namespace imagin {
@@ -16,7 +17,9 @@ constexpr int kMaxLeafSpheres = 8;
 constexpr float kNodeCost = 3.0f;
 } // namespace
 
-void SphereSet::build() {
+bool SphereSet::avx2Available() { return avx2::available(); }
+
+void SphereSet::build(Traversal traversal) {
   const uint32_t n = uint32_t(records_.size());
   CompactBvh binary;
   binary.build(n, [&](uint32_t i) {
@@ -40,7 +43,14 @@ void SphereSet::build() {
   records_.shrink_to_fit();
   payload_.shrink_to_fit();
   binary.releaseOrder();
-  bvh_.collapse(binary);
+  const bool wide8 = traversal == Traversal::Avx2 || traversal == Traversal::Auto;
+  if (wide8 && avx2::available()) {
+    bvh_ = WideBvh();
+    bvh8_.collapse(binary);
+  } else {
+    bvh8_ = WideBvh8();
+    bvh_.collapse(binary);
+  }
 }
 
 namespace {
@@ -56,7 +66,14 @@ template <class Walk> void withBoxTest(const WideRay &r, Walk &&walk) {
 
 bool SphereSet::nearest(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t) const {
   const double a = dot(ray.dir, ray.dir);
-  if (!(a > 0) || bvh_.empty()) return false;
+  if (!(a > 0)) return false;
+  if (usesAvx2()) {
+    uint32_t slot;
+    if (!avx2::sphereNearest(bvh8_, records_.data(), ray, a, tMin, tMax, slot, t)) return false;
+    payload = payload_[slot];
+    return true;
+  }
+  if (bvh_.empty()) return false;
   bool found = false;
   const Record *records = records_.data();
   const WideRay r(ray, bvh_);
@@ -79,7 +96,9 @@ bool SphereSet::nearest(const Ray &ray, double tMin, double tMax, uint32_t &payl
 
 bool SphereSet::any(const Ray &ray, double tMin, double tMax) const {
   const double a = dot(ray.dir, ray.dir);
-  if (!(a > 0) || bvh_.empty()) return false;
+  if (!(a > 0)) return false;
+  if (usesAvx2()) return avx2::sphereAny(bvh8_, records_.data(), ray, a, tMin, tMax);
+  if (bvh_.empty()) return false;
   bool found = false;
   const Record *records = records_.data();
   const WideRay r(ray, bvh_);
@@ -97,14 +116,19 @@ bool SphereSet::any(const Ray &ray, double tMin, double tMax) const {
 
 void SphereSet::candidateSlots(const Ray &ray, double tMin, double tMax, std::vector<uint32_t> &out) const {
   out.clear();
+  auto collect = [&](uint32_t first, uint32_t count) {
+    for (uint32_t i = first; i < first + count; ++i) out.push_back(i);
+    return false;
+  };
+  if (usesAvx2()) {
+    // Not on the hot path (CSG queries of the set): the double test suffices.
+    const WideRay r(ray, bvh8_);
+    wide::any(bvh8_, wide::DoubleBoxTest(r), tMin, tMax, collect);
+    return;
+  }
   if (bvh_.empty()) return;
   const WideRay r(ray, bvh_);
-  withBoxTest(r, [&](const auto &test) {
-    wide::any(bvh_, test, tMin, tMax, [&](uint32_t first, uint32_t count) {
-      for (uint32_t i = first; i < first + count; ++i) out.push_back(i);
-      return false;
-    });
-  });
+  withBoxTest(r, [&](const auto &test) { wide::any(bvh_, test, tMin, tMax, collect); });
 }
 
 } // namespace imagin

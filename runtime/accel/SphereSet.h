@@ -2,8 +2,10 @@
 // (center, squared radius) and a 4-byte payload per sphere, stored in the
 // order of their BVH's leaves, instead of a heap object, a tree node and a
 // pointer per sphere. The tree is the binary SAH tree of CompactBvh collapsed
-// into a 4-wide WideBvh (float SIMD slab tests, conservative: see WideBvh.h);
-// the binary tree is dropped once collapsed. The intersection is the
+// into a wide one (float SIMD slab tests, conservative: see WideBvh.h): 8-wide
+// traversed with AVX2 where the CPU has AVX2 and FMA (SphereSetAvx2.cpp),
+// 4-wide with SSE2 (the x86-64 baseline) otherwise; the choice is made once, at
+// build(). The binary tree is dropped once collapsed. The intersection is the
 // arithmetic of SphereShape operation for operation, so a sphere found here
 // has exactly the t the sphere's own Shape reports.
 #pragma once
@@ -33,15 +35,24 @@ public:
     radii_.push_back(radius);
     payload_.push_back(payload);
   }
+  // Which traversal build() prepares: Auto picks AVX2 where the CPU allows.
+  // Asking for AVX2 on a CPU without it gives SSE2 (the results are the same).
+  enum class Traversal { Auto, Sse2, Avx2 };
+  static bool avx2Available();
   // Builds the tree and reorders the records; add nothing after.
-  void build();
+  void build(Traversal traversal = Traversal::Auto);
+  // Whether the queries run the 8-wide AVX2 traversal.
+  bool usesAvx2() const { return !bvh8_.empty(); }
 
   size_t size() const { return records_.size(); }
   bool empty() const { return records_.empty(); }
-  Bounds3 bounds() const { return bvh_.bounds(); }
+  Bounds3 bounds() const { return usesAvx2() ? bvh8_.bounds() : bvh_.bounds(); }
+  // The 4-wide tree (empty when usesAvx2()) and the 8-wide one (empty otherwise).
   const WideBvh &bvh() const { return bvh_; }
+  const WideBvh8 &bvh8() const { return bvh8_; }
   size_t memoryBytes() const {
-    return records_.capacity() * sizeof(Record) + payload_.capacity() * sizeof(uint32_t) + bvh_.memoryBytes();
+    return records_.capacity() * sizeof(Record) + payload_.capacity() * sizeof(uint32_t) + bvh_.memoryBytes() +
+           bvh8_.memoryBytes();
   }
 
   // Nearest sphere crossed with tMin < t < tMax: its payload and t.
@@ -88,6 +99,7 @@ private:
   std::vector<double> radii_;   // only until build()
   std::vector<uint32_t> payload_;
   WideBvh bvh_;
+  WideBvh8 bvh8_;
 };
 
 } // namespace imagin

@@ -1,4 +1,4 @@
-// The collapse of a binary tree into 4-wide nodes, and the per-ray constants
+// The collapse of a binary tree into W-wide nodes, and the per-ray constants
 // of the conservative float slab test.
 #include "runtime/accel/WideBvh.h"
 
@@ -16,15 +16,15 @@ float binaryArea(const CompactBvhNode &n) {
 
 } // namespace
 
-void WideBvh::collapse(const CompactBvh &binary) {
+template <int W> void WideTree<W>::collapse(const CompactBvh &binary) {
   nodes_.clear();
   depth_ = 0;
   bounds_ = binary.bounds();
   for (int a = 0; a < 3; ++a) magnitude_[a] = std::fmax(std::fabs(bounds_.lo[a]), std::fabs(bounds_.hi[a]));
   if (binary.empty()) return;
   const std::vector<CompactBvhNode> &bin = binary.nodes();
-  // A wide node per binary interior node kept: at most a third of them plus one.
-  nodes_.reserve(bin.size() / 3 + 2);
+  // A wide node replaces W - 1 binary interior nodes when full.
+  nodes_.reserve(bin.size() / (2 * (W - 1)) + 2);
 
   struct Task {
     uint32_t wide, binary;
@@ -38,8 +38,8 @@ void WideBvh::collapse(const CompactBvh &binary) {
     tasks.pop_back();
     depth_ = std::max(depth_, task.depth);
     // The children: start from the binary node's two (or the root leaf itself)
-    // and open the interior child of largest area until there are four.
-    uint32_t kids[4];
+    // and open the interior child of largest area until there are W.
+    uint32_t kids[W];
     int n = 0;
     const CompactBvhNode &self = bin[task.binary];
     if (self.count > 0) {
@@ -48,7 +48,7 @@ void WideBvh::collapse(const CompactBvh &binary) {
       kids[n++] = self.offset;
       kids[n++] = self.offset + 1;
     }
-    while (n < 4) {
+    while (n < W) {
       int open = -1;
       float best = -1;
       for (int k = 0; k < n; ++k) {
@@ -63,14 +63,14 @@ void WideBvh::collapse(const CompactBvh &binary) {
       kids[open] = first;
       kids[n++] = first + 1;
     }
-    WideBvhNode node;
-    for (int k = 0; k < 4; ++k) {
+    Node node;
+    for (int k = 0; k < W; ++k) {
       if (k >= n) {
         for (int a = 0; a < 3; ++a) {
           node.box[a][k] = INFINITY;
           node.box[a + 3][k] = -INFINITY;
         }
-        node.child[k] = WideBvhNode::kEmpty;
+        node.child[k] = Node::kEmpty;
         node.count[k] = 0;
         continue;
       }
@@ -86,18 +86,27 @@ void WideBvh::collapse(const CompactBvh &binary) {
         tasks.push_back({node.child[k], kids[k], task.depth + 1});
       }
     }
-    node.pad[0] = node.pad[1] = 0;
     nodes_[task.wide] = node;
   }
   nodes_.shrink_to_fit();
 }
 
-WideRay::WideRay(const Ray &ray, const WideBvh &bvh) {
+template class WideTree<4>;
+template class WideTree<8>;
+
+WideRay::WideRay(const Ray &ray, const double magnitude[3]) {
   // The float test's rounding (the subtraction, the product, the float inverse:
   // three roundings of 2^-24 relative) moves a slab plane by less than
-  // 3.0001 * 2^-24 * (|plane| + |origin|); the margin is eight of those units,
-  // which also covers the double test's own few-ulp widening.
+  // 3.0001 * 2^-24 * (|plane| + |origin|); the margin m is eight of those
+  // units, which also covers the double test's own few-ulp widening.
+  //
+  // The shifted origins are o +- 1.25 m rounded to the nearest float: that
+  // rounding moves them back by at most 2^-24 |o +- 1.25 m|, below the extra
+  // 0.25 m = 2 * 2^-24 (|o| + extent) (+ 2.5e-31 for denormals), so they are
+  // still at least m away from o on the safe side. No directed rounding, so
+  // no data-dependent branches in a constructor every ray pays for.
   constexpr double kUnit = 0x1p-24, kMargin = 8 * kUnit;
+  bool safe = true;
   for (int a = 0; a < 3; ++a) {
     double d = ray.dir[a];
     o[a] = ray.origin[a];
@@ -105,23 +114,19 @@ WideRay::WideRay(const Ray &ray, const WideBvh &bvh) {
     bool negative = invD[a] < 0;
     nearRow[a] = negative ? a + 3 : a;
     farRow[a] = negative ? a : a + 3;
-    double margin = kMargin * (bvh.extentMagnitude(a) + std::fabs(o[a])) + 1e-30;
+    double margin = 1.25 * (kMargin * (magnitude[a] + std::fabs(o[a])) + 1e-30);
     // Positive direction: near plane lo - margin, far plane hi + margin, i.e.
     // the origin moved forwards (near) and backwards (far); mirrored otherwise.
-    if (!negative) {
-      nearOrigin[a] = floatUp(o[a] + margin);
-      farOrigin[a] = floatDown(o[a] - margin);
-    } else {
-      nearOrigin[a] = floatDown(o[a] - margin);
-      farOrigin[a] = floatUp(o[a] + margin);
-    }
+    double shift = negative ? -margin : margin;
+    nearOrigin[a] = float(o[a] + shift);
+    farOrigin[a] = float(o[a] - shift);
     inv[a] = float(invD[a]);
     // An infinite inverse is exact only for a zero direction; the origins must
-    // be finite numbers, and so must the margin.
-    if (!std::isfinite(nearOrigin[a]) || !std::isfinite(farOrigin[a]) || !std::isfinite(margin) ||
-        (!std::isfinite(inv[a]) && d != 0) || !std::isfinite(d))
-      floatSafe = false;
+    // be finite numbers (which a NaN or infinite margin is not).
+    safe &= std::isfinite(nearOrigin[a]) & std::isfinite(farOrigin[a]) & (std::isfinite(inv[a]) | (d == 0)) &
+            std::isfinite(d);
   }
+  floatSafe = safe;
 }
 
 } // namespace imagin

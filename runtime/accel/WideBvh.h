@@ -1,7 +1,8 @@
-// A 4-wide BVH collapsed from the binary SAH tree of CompactBvh (Wald et al.
+// A 4-wide (or 8-wide) BVH collapsed from the binary SAH tree of CompactBvh (Wald et al.
 // 2008, "Getting rid of packets"; the collapse of Pinto 2010 / Embree): each
 // node holds the float boxes of up to four children in structure-of-arrays
-// form, so one SIMD slab test (WideBvhTraversal.h) tests all four. Leaves are
+// form, so one SIMD slab test (WideBvhTraversal.h) tests all four. The 8-wide
+// form is traversed with AVX2 where the CPU has it (SphereSetAvx2.cpp). Leaves are
 // child slots (first primitive slot and count) in the same leaf order as the
 // binary tree: the caller's primitive records keep their order.
 //
@@ -18,38 +19,48 @@
 
 namespace imagin {
 
-struct alignas(64) WideBvhNode {
+// A node of a W-wide tree (W = 4: SSE, two cache lines; W = 8: AVX2, four).
+template <int W> struct alignas(64) WideNode {
+  static constexpr int kWidth = W;
   static constexpr uint32_t kEmpty = 0xffffffffu;
-  float box[6][4];          // rows lo.x lo.y lo.z hi.x hi.y hi.z, one column per child
-  uint32_t child[4];        // interior child: node index; leaf child: first primitive slot
-  uint16_t count[4];        // primitives of a leaf child; 0 for an interior or empty child
-  uint32_t pad[2];
+  float box[6][W];          // rows lo.x lo.y lo.z hi.x hi.y hi.z, one column per child
+  uint32_t child[W];        // interior child: node index; leaf child: first primitive slot
+  uint16_t count[W];        // primitives of a leaf child; 0 for an interior or empty child
   bool isEmpty(int k) const { return child[k] == kEmpty; }
   bool isLeaf(int k) const { return count[k] > 0; }
 };
-static_assert(sizeof(WideBvhNode) == 128, "a node is two cache lines");
+using WideBvhNode = WideNode<4>;
+using WideBvhNode8 = WideNode<8>;
+static_assert(sizeof(WideNode<4>) == 128, "a 4-wide node is two cache lines");
+static_assert(sizeof(WideNode<8>) == 256, "an 8-wide node is four cache lines");
 
-class WideBvh {
+template <int W> class WideTree {
 public:
-  // Collapses `binary` (whose leaves refer to primitive slots) into 4-wide nodes.
+  using Node = WideNode<W>;
+  // Collapses `binary` (whose leaves refer to primitive slots) into W-wide nodes.
   void collapse(const CompactBvh &binary);
 
-  const std::vector<WideBvhNode> &nodes() const { return nodes_; }
+  const std::vector<Node> &nodes() const { return nodes_; }
   bool empty() const { return nodes_.empty(); }
-  size_t memoryBytes() const { return nodes_.capacity() * sizeof(WideBvhNode); }
+  size_t memoryBytes() const { return nodes_.capacity() * sizeof(Node); }
   // The box of everything, and per axis the largest coordinate magnitude of it
   // (what the float slab test's error margin is proportional to).
   const Bounds3 &bounds() const { return bounds_; }
   double extentMagnitude(int axis) const { return magnitude_[axis]; }
-  // Levels of wide nodes below the root (the traversal stack is sized by it).
+  const double *extentMagnitudes() const { return magnitude_; }
+  // Levels of wide nodes below the root.
   int depth() const { return depth_; }
 
 private:
-  std::vector<WideBvhNode> nodes_;
+  std::vector<Node> nodes_;
   Bounds3 bounds_;
   double magnitude_[3] = {0, 0, 0};
   int depth_ = 0;
 };
+using WideBvh = WideTree<4>;
+using WideBvh8 = WideTree<8>;
+extern template class WideTree<4>;
+extern template class WideTree<8>;
 
 // The constants of one ray for the float slab test of a WideBvh. For axis a the
 // entry distance of a child's slab is (near plane - nearOrigin[a]) * inv[a] and
@@ -65,7 +76,9 @@ struct WideRay {
   // For the double fallback.
   double o[3], invD[3];
 
-  WideRay(const Ray &ray, const WideBvh &bvh);
+  // `magnitude`: the tree's extentMagnitudes().
+  WideRay(const Ray &ray, const double magnitude[3]);
+  template <int W> WideRay(const Ray &ray, const WideTree<W> &tree) : WideRay(ray, tree.extentMagnitudes()) {}
 };
 
 // Rounds towards -inf / +inf (a float never above / below x; NaN stays NaN).

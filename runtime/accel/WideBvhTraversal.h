@@ -1,6 +1,7 @@
 // Traversal of a WideBvh: the four-child slab tests (SSE on x86-64, whose
-// baseline includes SSE2, so no dispatch is needed and the product runs on any
-// x86-64; a scalar loop elsewhere) and the two walks over the tree, the
+// baseline includes SSE2, so the product runs on any x86-64; a scalar loop
+// elsewhere; the 8-wide AVX2 form is SphereSetAvx2.cpp's) and the two walks
+// over a tree of any width (the double test, the float test at width 4), the
 // nearest-hit one (children visited nearest entry first, entries beyond the
 // nearest hit found so far dropped) and the any-hit one (stops at the first).
 // Included only by .cpp files of runtime/accel and by tests: it brings the
@@ -75,9 +76,10 @@ private:
 class DoubleBoxTest {
 public:
   explicit DoubleBoxTest(const WideRay &r) : r_(r) {}
-  int operator()(const WideBvhNode &n, float, float, double tMin, double tMax, float tEnter[4]) const {
+  template <int W>
+  int operator()(const WideNode<W> &n, float, float, double tMin, double tMax, float tEnter[W]) const {
     int mask = 0;
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < W; ++k) {
       double t0 = tMin, t1 = tMax;
       for (int a = 0; a < 3; ++a)
         clipToSlab((double(n.box[r_.nearRow[a]][k]) - r_.o[a]) * r_.invD[a],
@@ -96,10 +98,10 @@ inline int lowestBit(unsigned m) { return __builtin_ctz(m); }
 
 // A node about to be pushed is fetched while the nearer one is visited (at
 // 10^6 primitives the tree is far larger than the caches).
-inline void prefetchNode(const WideBvhNode *n) {
+template <int W> inline void prefetchNode(const WideNode<W> *n) {
 #if defined(__SSE2__)
-  _mm_prefetch(reinterpret_cast<const char *>(n), _MM_HINT_T0);
-  _mm_prefetch(reinterpret_cast<const char *>(n) + 64, _MM_HINT_T0);
+  for (size_t line = 0; line < sizeof(WideNode<W>); line += 64)
+    _mm_prefetch(reinterpret_cast<const char *>(n) + line, _MM_HINT_T0);
 #else
   (void)n;
 #endif
@@ -113,21 +115,22 @@ struct StackEntry {
 
 // Calls leaf(first, count, tMax) for the leaves whose boxes the ray enters
 // before tMax, nearest entry first; leaf may lower tMax and returns true to stop.
-template <class Test, class Leaf>
-void nearest(const WideBvh &bvh, const Test &test, double tMin, double &tMax, Leaf &&leaf) {
+template <int W, class Test, class Leaf>
+void nearest(const WideTree<W> &bvh, const Test &test, double tMin, double &tMax, Leaf &&leaf) {
+  using Node = WideNode<W>;
   if (bvh.empty()) return;
-  const WideBvhNode *nodes = bvh.nodes().data();
-  // Each level pushes at most three entries beyond the one it continues with.
-  StackEntry stack[3 * CompactBvh::kMaxDepth + 8];
+  const Node *nodes = bvh.nodes().data();
+  // Each level pushes at most W - 1 entries beyond the one it continues with.
+  StackEntry stack[(W - 1) * CompactBvh::kMaxDepth + 8];
   int top = 0;
   const float tMinF = floatDown(tMin);
   float tMaxF = floatUp(tMax);
   uint32_t node = 0;
   for (;;) {
-    const WideBvhNode &n = nodes[node];
-    float tEnter[4];
+    const Node &n = nodes[node];
+    float tEnter[W];
     unsigned mask = unsigned(test(n, tMinF, tMaxF, tMin, tMax, tEnter));
-    StackEntry hit[4];
+    StackEntry hit[W];
     int k = 0;
     while (mask) {
       int c = lowestBit(mask);
@@ -140,7 +143,7 @@ void nearest(const WideBvh &bvh, const Test &test, double tMin, double &tMax, Le
       node = hit[0].ref;
       continue;
     }
-    // Farthest pushed first, so the nearest is on top (insertion sort of <= 4).
+    // Farthest pushed first, so the nearest is on top (insertion sort of <= W).
     for (int i = 1; i < k; ++i) {
       StackEntry e = hit[i];
       int j = i;
@@ -164,17 +167,18 @@ void nearest(const WideBvh &bvh, const Test &test, double tMin, double &tMax, Le
 
 // Calls leaf(first, count) for leaves whose boxes the segment meets, in no
 // particular order, until it returns true.
-template <class Test, class Leaf>
-void any(const WideBvh &bvh, const Test &test, double tMin, double tMax, Leaf &&leaf) {
+template <int W, class Test, class Leaf>
+void any(const WideTree<W> &bvh, const Test &test, double tMin, double tMax, Leaf &&leaf) {
+  using Node = WideNode<W>;
   if (bvh.empty()) return;
-  const WideBvhNode *nodes = bvh.nodes().data();
-  uint32_t stack[3 * CompactBvh::kMaxDepth + 8];
+  const Node *nodes = bvh.nodes().data();
+  uint32_t stack[(W - 1) * CompactBvh::kMaxDepth + 8];
   int top = 0;
   const float tMinF = floatDown(tMin), tMaxF = floatUp(tMax);
   uint32_t node = 0;
   for (;;) {
-    const WideBvhNode &n = nodes[node];
-    float tEnter[4];
+    const Node &n = nodes[node];
+    float tEnter[W];
     unsigned mask = unsigned(test(n, tMinF, tMaxF, tMin, tMax, tEnter));
     while (mask) {
       int c = lowestBit(mask);
