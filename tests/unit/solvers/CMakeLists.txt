@@ -5,6 +5,7 @@ add_executable(solvers_tests
   ClosedFormTest.cpp
   IntervalRootsTest.cpp
   RootSolverTest.cpp
-  FastIntervalTest.cpp)
+  FastIntervalTest.cpp
+  FirstRootTest.cpp)
 target_link_libraries(solvers_tests PRIVATE imagin_math GTest::gtest_main)
 gtest_discover_tests(solvers_tests)

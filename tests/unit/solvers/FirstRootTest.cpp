@@ -1,0 +1,211 @@
+// The nearest-root fast path (FirstRoot.h, RootSolver.h's
+// solveFirstInInterval): a trusted answer is the smallest root in the
+// interval (or "none" when there is none), never a later root or a phantom,
+// and the verdict is "trusted" for nearly every well-separated case.
+#include "runtime/solvers/FirstRoot.h"
+
+#include "runtime/solvers/IntervalRoots.h"
+#include "runtime/solvers/RootSolver.h"
+
+#include "PolynomialTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace imagin {
+namespace {
+
+using test::inPseudoZeroSet;
+using test::polynomialFromRoots;
+using test::pseudoZeroRadius;
+using test::TestPolynomial;
+
+int solveFirst(const TestPolynomial &p, double t0, double t1, double *root, bool *trusted) {
+  return solveFirstFastInInterval(p.coeffs.data(), int(p.coeffs.size()) - 1, t0, t1, root, trusted);
+}
+
+// Judges a trusted answer against the constructed roots: a found root must be
+// a pseudo-zero matching a true root within its radius, with no true root
+// clearly before it inside the interval; "none" means no true root clearly
+// inside. (Near-real complex pairs make "clearly" meaningless near their
+// real part: only the found root's residual is checked for those.)
+::testing::AssertionResult firstRootRight(const TestPolynomial &p, double t0, double t1, int found, double x) {
+  if (found == 1) {
+    if (!(x >= t0 && x <= t1)) return ::testing::AssertionFailure() << "root " << x << " outside the interval";
+    if (!inPseudoZeroSet(p.coeffs, x)) return ::testing::AssertionFailure() << "root " << x << " is no pseudo-zero";
+  }
+  if (p.nearRealComplexPair) return ::testing::AssertionSuccess();
+  bool matched = found == 0;
+  for (size_t i = 0; i < p.realRoots.size(); ++i) {
+    const double r = p.realRoots[i];
+    const double delta = pseudoZeroRadius(p.coeffs, r);
+    // A root within the radius of another (a double root, a cluster) may
+    // legitimately vanish into a complex pair on rounded coefficients.
+    bool isolated = true;
+    for (size_t k = 0; k < p.realRoots.size(); ++k)
+      if (k != i && std::fabs(p.realRoots[k] - r) <= delta + pseudoZeroRadius(p.coeffs, p.realRoots[k]))
+        isolated = false;
+    if (found == 1 && std::fabs(r - x) <= delta) matched = true;
+    if (!isolated) continue;
+    const bool clearlyInside = r > t0 + delta && r < t1 - delta;
+    if (found == 0 && clearlyInside)
+      return ::testing::AssertionFailure() << "missed the root " << r << " in [" << t0 << ", " << t1 << "]";
+    if (found == 1 && clearlyInside && r < x - delta)
+      return ::testing::AssertionFailure() << "root " << x << " found, but " << r << " comes first";
+  }
+  if (!matched) return ::testing::AssertionFailure() << "root " << x << " matches no true root";
+  return ::testing::AssertionSuccess();
+}
+
+TEST(FirstRoot, PicksTheSmallestRootInside) {
+  // Roots 0.5, 1.5, 2.5, 3.5: from [1, 4] the first is 1.5, from [2.6, 3] none.
+  TestPolynomial p = polynomialFromRoots({0.5, 1.5, 2.5, 3.5}, {}, 2);
+  double x = 0;
+  bool trusted = false;
+  ASSERT_EQ(solveFirst(p, 1, 4, &x, &trusted), 1);
+  EXPECT_TRUE(trusted);
+  EXPECT_NEAR(x, 1.5, 1e-14);
+  ASSERT_EQ(solveFirst(p, 2.6, 3, &x, &trusted), 0);
+  EXPECT_TRUE(trusted);
+  // The cubic and the quadratic the same way.
+  TestPolynomial q = polynomialFromRoots({-1, 0.25, 0.75}, {}, -3);
+  ASSERT_EQ(solveFirst(q, 0, 1, &x, &trusted), 1);
+  EXPECT_TRUE(trusted);
+  EXPECT_NEAR(x, 0.25, 1e-14);
+  TestPolynomial r = polynomialFromRoots({0.3, 0.9}, {});
+  ASSERT_EQ(solveFirst(r, 0.5, 1, &x, &trusted), 1);
+  EXPECT_TRUE(trusted);
+  EXPECT_NEAR(x, 0.9, 1e-14);
+}
+
+TEST(FirstRoot, DeclinesTangentsAndRootsAtTheStart) {
+  double x;
+  bool trusted = true;
+  // (t - 1)^2 (t - 2)(t - 3): a grazing ray touching at 1 before the real crossings.
+  TestPolynomial p = polynomialFromRoots({1, 1, 2, 3}, {});
+  solveFirst(p, 0, 4, &x, &trusted);
+  EXPECT_FALSE(trusted);
+  // A root exactly at t0.
+  TestPolynomial q = polynomialFromRoots({0, 2, 5}, {});
+  trusted = true;
+  solveFirst(q, 0, 3, &x, &trusted);
+  EXPECT_FALSE(trusted);
+  // Through solveFirstInInterval the tangent comes back from the robust path, listed first.
+  ASSERT_EQ(solveFirstInInterval(p.coeffs.data(), 4, 0, 4, &x, SolverMode::Fast), 1);
+  EXPECT_NEAR(x, 1, 1e-7);
+  // Unusable input.
+  const double zero[5] = {0, 0, 0, 0, 0}, bad[5] = {1, NAN, 1, 0, 1};
+  trusted = true;
+  EXPECT_EQ(solveFirstFastInInterval(zero, 0, 0, 1, &x, &trusted), 0);
+  EXPECT_FALSE(trusted);
+  trusted = true;
+  EXPECT_EQ(solveFirstFastInInterval(bad, 4, 0, 1, &x, &trusted), 0);
+  EXPECT_FALSE(trusted);
+}
+
+struct Case {
+  int degree;
+  int complexPairs;
+};
+class FirstRootRandom : public ::testing::TestWithParam<Case> {};
+
+// Random roots at every scale, random sub-intervals: every trusted answer is
+// the first root (checked against the constructed roots and against the
+// robust path's list), and nearly all are trusted.
+TEST_P(FirstRootRandom, TrustedAnswersAreTheFirstRoot) {
+  const Case c = GetParam();
+  std::mt19937_64 rng(501 + c.degree * 10 + c.complexPairs);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int trusted = 0, total = 0;
+  for (double scale : {1e-8, 1e-4, 1.0, 1e4, 1e8}) {
+    for (int trial = 0; trial < 400; ++trial) {
+      std::vector<double> real;
+      for (int i = 0; i < c.degree - 2 * c.complexPairs; ++i) {
+        double r;
+        bool separated;
+        do {
+          r = unit(rng) * scale;
+          separated = true;
+          for (double q : real) separated = separated && std::fabs(q - r) > 0.02 * scale;
+        } while (!separated);
+        real.push_back(r);
+      }
+      std::vector<std::pair<double, double>> pairs;
+      for (int i = 0; i < c.complexPairs; ++i)
+        pairs.push_back({unit(rng) * scale, (0.1 + std::fabs(unit(rng))) * scale});
+      double leading = std::ldexp(1.0 + std::fabs(unit(rng)), int(std::lround(unit(rng) * 20)));
+      if (unit(rng) < 0) leading = -leading;
+      TestPolynomial p = polynomialFromRoots(real, pairs, leading);
+      double a = unit(rng) * 1.2 * scale, b = unit(rng) * 1.2 * scale;
+      if (a > b) std::swap(a, b);
+      double x = NAN, robust[4];
+      bool ok = false;
+      int n = solveFirst(p, a, b, &x, &ok);
+      ++total;
+      if (!ok) continue;
+      ++trusted;
+      ASSERT_TRUE(firstRootRight(p, a, b, n, x)) << "scale " << scale << " trial " << trial;
+      int m = findRootsInInterval(p.coeffs.data(), c.degree, a, b, robust);
+      ASSERT_EQ(n, m > 0 ? 1 : 0) << "scale " << scale << " trial " << trial;
+      // The same root as the robust list's first, to within its pseudo-zero radius.
+      if (n == 1)
+        EXPECT_LE(std::fabs(x - robust[0]), 2 * pseudoZeroRadius(p.coeffs, robust[0]) + 4e-16 * std::fabs(x))
+            << "scale " << scale << " trial " << trial;
+    }
+  }
+  EXPECT_GE(trusted, total * 95 / 100) << trusted << " of " << total << " trusted";
+}
+
+INSTANTIATE_TEST_SUITE_P(Degrees, FirstRootRandom,
+                         ::testing::Values(Case{1, 0}, Case{2, 0}, Case{2, 1}, Case{3, 0}, Case{3, 1}, Case{4, 0},
+                                           Case{4, 1}, Case{4, 2}),
+                         [](const auto &info) {
+                           return "degree" + std::to_string(info.param.degree) + "_pairs" +
+                                  std::to_string(info.param.complexPairs);
+                         });
+
+// Double, near-double, triple and quadruple roots, clusters and near-real
+// complex pairs, on intervals around them and cutting through them: the
+// fast path may decline, never lie.
+TEST(FirstRoot, AdversarialTrustNeverLies) {
+  int trusted = 0, total = 0;
+  for (double s : {1e-8, 1.0, 1e8}) {
+    std::vector<TestPolynomial> polys;
+    polys.push_back(polynomialFromRoots({s, s}, {}));
+    polys.push_back(polynomialFromRoots({s, s * (1 + 1e-9)}, {}));
+    polys.push_back(polynomialFromRoots({s, s * (1 + 1e-6), s * 3}, {}));
+    polys.push_back(polynomialFromRoots({s, s * (1 + 1e-12), s * 3}, {}));
+    polys.push_back(polynomialFromRoots({s, s, s}, {}));
+    polys.push_back(polynomialFromRoots({s, s * (1 + 1e-7), s * (1 + 2e-7)}, {}));
+    polys.push_back(polynomialFromRoots({-s, s, s * (1 + 1e-12)}, {}));
+    polys.push_back(polynomialFromRoots({s, s, s * 2, s * 2}, {}));
+    polys.push_back(polynomialFromRoots({s, s, s, s}, {}));
+    polys.push_back(polynomialFromRoots({s, s * (1 + 1e-6), s * (1 + 2e-6), s * 3}, {}));
+    polys.push_back(polynomialFromRoots({s * 0.5, s * (1 + 1e-10), s * (1 + 2e-10), s * 3}, {}));
+    polys.push_back(polynomialFromRoots({s * 0.9, s}, {{s * 1.1, s * 1e-7}}));
+    polys.back().nearRealComplexPair = true;
+    polys.push_back(polynomialFromRoots({}, {{s, s * 1e-8}, {2 * s, s}}));
+    polys.back().nearRealComplexPair = true;
+    polys.push_back(polynomialFromRoots({2 * s}, {{s, s * 1e-7}}));
+    polys.back().nearRealComplexPair = true;
+    for (const TestPolynomial &p : polys)
+      for (auto [a, b] : {std::pair{0.0, 4 * s}, std::pair{-2 * s, 2 * s}, std::pair{s * 0.5, s * (1 + 5e-7)},
+                          std::pair{s * (1 + 5e-10), 4 * s}, std::pair{s * (1 + 1.5e-6), 4 * s}}) {
+        double x = NAN;
+        bool ok = false;
+        int n = solveFirst(p, a, b, &x, &ok);
+        ++total;
+        if (!ok) continue;
+        ++trusted;
+        EXPECT_TRUE(firstRootRight(p, a, b, n, x)) << p.description << " on [" << a << ", " << b << "]";
+      }
+  }
+  EXPECT_GT(trusted, 0);
+  EXPECT_LT(trusted, total);
+}
+
+} // namespace
+} // namespace imagin
