@@ -2,8 +2,11 @@
 // spheres' own SphereShape: the same nearest t (bit for bit) and sphere, and
 // shadow queries consistent with it, on rays chosen to stress the float
 // traversal and the division-free rejection (grazing, axis-parallel, far
-// origins, origins inside spheres, huge and tiny coordinates).
+// origins, origins inside spheres, huge and tiny coordinates). Each query
+// test runs on both traversals: SSE2 4-wide and (where the CPU has it) AVX2
+// 8-wide.
 #include "runtime/accel/SphereSet.h"
+#include "runtime/accel/SphereSetAvx2.h"
 #include "runtime/shapes/SphereShape.h"
 
 #include <gtest/gtest.h>
@@ -21,6 +24,8 @@ struct Cloud {
   SphereSet set;
 };
 
+SphereSet::Traversal gTraversal = SphereSet::Traversal::Sse2;
+
 void fill(Cloud &c, int n, uint64_t seed, Vec3 offset, double extent, double rMin, double rMax) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-extent, extent), r(rMin, rMax);
@@ -30,7 +35,8 @@ void fill(Cloud &c, int n, uint64_t seed, Vec3 offset, double extent, double rMi
     c.radii.push_back(r(rng));
     c.set.add(c.centers.back(), c.radii.back(), uint32_t(i));
   }
-  c.set.build();
+  c.set.build(gTraversal);
+  ASSERT_EQ(c.set.usesAvx2(), gTraversal == SphereSet::Traversal::Avx2);
 }
 
 // Nearest over every sphere's own shape; ties keep the lowest index.
@@ -118,15 +124,38 @@ void checkAgainstBrute(const Cloud &c, uint64_t seed, Vec3 offset, double extent
   EXPECT_GT(hits, rays / 5);
 }
 
+// The query tests, once per traversal.
+class SphereSetQueries : public ::testing::TestWithParam<SphereSet::Traversal> {
+protected:
+  void SetUp() override {
+    if (GetParam() == SphereSet::Traversal::Avx2 && !SphereSet::avx2Available()) GTEST_SKIP() << "no AVX2 on this CPU";
+    gTraversal = GetParam();
+  }
+  void TearDown() override { gTraversal = SphereSet::Traversal::Sse2; }
+};
+
 } // namespace
 
-TEST(SphereSet, NearestAndAnyEqualBruteForce) {
+INSTANTIATE_TEST_SUITE_P(Traversals, SphereSetQueries,
+                         ::testing::Values(SphereSet::Traversal::Sse2, SphereSet::Traversal::Avx2),
+                         [](const auto &info) { return info.param == SphereSet::Traversal::Sse2 ? "Sse2" : "Avx2"; });
+
+TEST(SphereSet, AutoPicksAvx2ExactlyWhereTheCpuHasIt) {
+  SphereSet s;
+  for (int i = 0; i < 100; ++i) s.add({double(i), 0, 0}, 0.25, uint32_t(i));
+  s.build();
+  EXPECT_EQ(s.usesAvx2(), avx2::available());
+  EXPECT_EQ(s.usesAvx2() ? s.bvh().empty() : s.bvh8().empty(), true);
+  EXPECT_EQ(s.bounds().lo.x, -0.25);
+}
+
+TEST_P(SphereSetQueries, NearestAndAnyEqualBruteForce) {
   Cloud c;
   fill(c, 4000, 11, {0, 0, 0}, 20, 0.05, 1.0);
   checkAgainstBrute(c, 12, {0, 0, 0}, 20, 12000);
 }
 
-TEST(SphereSet, FarFromTheOriginOfCoordinates) {
+TEST_P(SphereSetQueries, FarFromTheOriginOfCoordinates) {
   // Coordinates of 1e7 with spheres of 0.01 .. 0.5: float boxes are coarse
   // (ulp 1) relative to the spheres, so the float test leans on its margin.
   Cloud c;
@@ -135,7 +164,7 @@ TEST(SphereSet, FarFromTheOriginOfCoordinates) {
   checkAgainstBrute(c, 14, off, 30, 6000);
 }
 
-TEST(SphereSet, TinySpheresAndCoordinatesBeyondFloats) {
+TEST_P(SphereSetQueries, TinySpheresAndCoordinatesBeyondFloats) {
   Cloud tiny;
   fill(tiny, 2000, 15, {0, 0, 0}, 1e-4, 1e-8, 1e-6);
   checkAgainstBrute(tiny, 16, {0, 0, 0}, 1e-4, 6000);
@@ -177,7 +206,7 @@ TEST(SphereSet, DivisionFreeRejectionKeepsEveryHit) {
   EXPECT_GT(misses, 10000);
 }
 
-TEST(SphereSet, CandidatesCoverEveryCrossedSphere) {
+TEST_P(SphereSetQueries, CandidatesCoverEveryCrossedSphere) {
   Cloud c;
   fill(c, 3000, 21, {0, 0, 0}, 10, 0.05, 0.8);
   std::mt19937_64 rng(22);

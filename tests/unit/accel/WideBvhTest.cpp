@@ -2,6 +2,7 @@
 // that contain it, and the float slab test never rejects a box that the
 // double-precision test accepts (rays on faces, along axes, grazing edges and
 // corners, far origins, coordinates near and beyond the float range).
+#include "runtime/accel/SphereSetAvx2.h"
 #include "runtime/accel/WideBvhTraversal.h"
 
 #include <gtest/gtest.h>
@@ -24,14 +25,14 @@ std::vector<Bounds3> randomBoxes(int n, uint64_t seed, double extent, double siz
   return out;
 }
 
-WideBvh collapsed(const std::vector<Bounds3> &boxes, CompactBvh &binary) {
+template <int W = 4> WideTree<W> collapsed(const std::vector<Bounds3> &boxes, CompactBvh &binary) {
   binary.build(uint32_t(boxes.size()), [&](uint32_t i) { return boxes[i]; });
-  WideBvh w;
+  WideTree<W> w;
   w.collapse(binary);
   return w;
 }
 
-bool containsBox(const WideBvhNode &n, int k, const float b[6]) {
+template <int W> bool containsBox(const WideNode<W> &n, int k, const float b[6]) {
   for (int a = 0; a < 3; ++a)
     if (!(n.box[a][k] <= b[a] && n.box[a + 3][k] >= b[a + 3])) return false;
   return true;
@@ -55,32 +56,34 @@ bool exactHit(const float b[6], const Ray &ray, double tMin, double tMax) {
   return t0 <= t1;
 }
 
-// A node whose child 0 is `b` (the others empty), for testing the box test alone.
-WideBvhNode singleBoxNode(const float b[6]) {
-  WideBvhNode n{};
-  for (int k = 0; k < 4; ++k)
+// A node whose child `lane` is `b` (the others empty), for testing the box test alone.
+template <int W = 4> WideNode<W> singleBoxNode(const float b[6], int lane = 0) {
+  WideNode<W> n{};
+  for (int k = 0; k < W; ++k) {
     for (int a = 0; a < 3; ++a) {
-      n.box[a][k] = k == 0 ? b[a] : INFINITY;
-      n.box[a + 3][k] = k == 0 ? b[a + 3] : -INFINITY;
+      n.box[a][k] = k == lane ? b[a] : INFINITY;
+      n.box[a + 3][k] = k == lane ? b[a + 3] : -INFINITY;
     }
+    n.child[k] = k == lane ? 0 : WideNode<W>::kEmpty;
+  }
   return n;
 }
 
 } // namespace
 
-TEST(WideBvh, CollapseKeepsEveryPrimitiveOnceUnderContainingBoxes) {
+template <int W> void checkCollapse() {
   std::vector<Bounds3> boxes = randomBoxes(5000, 1, 100, 2);
   CompactBvh binary;
-  WideBvh w = collapsed(boxes, binary);
+  WideTree<W> w = collapsed<W>(boxes, binary);
   ASSERT_FALSE(w.empty());
   std::vector<int> seen(boxes.size(), 0);
   const std::vector<uint32_t> &order = binary.order();
   std::vector<uint32_t> stack{0};
   size_t children = 0;
   while (!stack.empty()) {
-    const WideBvhNode &n = w.nodes()[stack.back()];
+    const WideNode<W> &n = w.nodes()[stack.back()];
     stack.pop_back();
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < W; ++k) {
       if (n.isEmpty(k)) continue;
       ++children;
       if (n.isLeaf(k)) {
@@ -94,8 +97,8 @@ TEST(WideBvh, CollapseKeepsEveryPrimitiveOnceUnderContainingBoxes) {
       } else {
         ASSERT_LT(n.child[k], w.nodes().size());
         // The child node's own children lie inside this slot's box.
-        const WideBvhNode &c = w.nodes()[n.child[k]];
-        for (int j = 0; j < 4; ++j) {
+        const WideNode<W> &c = w.nodes()[n.child[k]];
+        for (int j = 0; j < W; ++j) {
           if (c.isEmpty(j)) continue;
           float b[6] = {c.box[0][j], c.box[1][j], c.box[2][j], c.box[3][j], c.box[4][j], c.box[5][j]};
           EXPECT_TRUE(containsBox(n, k, b));
@@ -105,11 +108,17 @@ TEST(WideBvh, CollapseKeepsEveryPrimitiveOnceUnderContainingBoxes) {
     }
   }
   for (size_t i = 0; i < seen.size(); ++i) ASSERT_EQ(seen[i], 1) << i;
-  // Most slots are used: a 4-wide tree of n leaves has about n/3 nodes.
-  EXPECT_GT(double(children) / (4.0 * w.nodes().size()), 0.7);
+  // Most slots are used: a W-wide tree of n leaves has about n/(W-1) nodes
+  // (fewer full ones at width 8, where more nodes sit just above small leaves).
+  EXPECT_GT(double(children) / (double(W) * w.nodes().size()), W == 4 ? 0.7 : 0.6);
   EXPECT_LE(w.depth(), CompactBvh::kMaxDepth);
-  EXPECT_LT(w.depth(), 16);   // 5000 boxes: balanced, about log4(5000 / 2) + a few
+  EXPECT_LT(w.depth(), W == 4 ? 16 : 10);   // 5000 boxes: balanced, about log_W(5000 / 2) + a few
 }
+
+TEST(WideBvh, CollapseKeepsEveryPrimitiveOnceUnderContainingBoxes) { checkCollapse<4>(); }
+TEST(WideBvh, EightWideCollapseKeepsEveryPrimitiveOnceUnderContainingBoxes) { checkCollapse<8>(); }
+
+
 
 TEST(WideBvh, SinglePrimitiveIsARootLeaf) {
   CompactBvh binary;
@@ -151,7 +160,7 @@ TEST(WideBvh, FloatSlabTestIsConservative) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1, 1), pick(0, 1);
   const double scales[] = {1e-3, 1, 1e3, 1e6, 1e30};
-  uint64_t accepted = 0, checked = 0;
+  uint64_t accepted = 0, checked = 0, avx2Checked = 0;
   for (double scale : scales) {
     // The tree's magnitude is what the margin grows with: a box of the tree at
     // the scale, tested through a tree whose bounds are those of the box.
@@ -211,10 +220,28 @@ TEST(WideBvh, FloatSlabTestIsConservative) {
         }
         // Empty children are never entered (the traversal also skips them).
         EXPECT_EQ(fmask & 0xe, 0);
+        // The AVX2 test of an 8-wide node, the box in any lane.
+        if (wr.floatSafe && avx2::available()) {
+          const int lane = i % 8;
+          WideBvhNode8 node8 = singleBoxNode<8>(b, lane);
+          float tEnter8[8];
+          int mask8 = avx2::boxMask(node8, wr, floatDown(tMin), INFINITY, tEnter8);
+          if (exact) {
+            ASSERT_TRUE(mask8 & (1 << lane)) << "avx2: scale " << scale << " case " << i % 5;
+            ++avx2Checked;
+          }
+          EXPECT_EQ(mask8 & ~(1 << lane), 0);
+          // Both tests see the same entry (the same float arithmetic).
+          if (fmask & 1) {
+            EXPECT_EQ(mask8 & (1 << lane), 1 << lane);
+            EXPECT_EQ(tEnter8[lane], tEnter[0]);
+          }
+        }
       }
     }
   }
   EXPECT_GT(accepted, checked / 4);   // the cases do reach the boxes
+  if (avx2::available()) EXPECT_GT(avx2Checked, accepted / 2);
 }
 
 TEST(WideBvh, RaysBeyondTheFloatRangeTakeTheDoubleTest) {
