@@ -28,14 +28,6 @@ bool CompactSphereNode::finish() {
   return true;
 }
 
-bool CompactSphereNode::intersect(const Ray &ray, double tMin, double tMax, SceneHit &hit) const {
-  uint32_t id;
-  double t;
-  if (!set_.nearest(ray, tMin, tMax, id, t)) return false;
-  hit = {t, leaves_[id].get(), Hit{t, 0, 0}, false};
-  return true;
-}
-
 // The set as a solid is the union of its spheres (used only if it ever became
 // a CSG operand; top-level items need intersect()).
 void CompactSphereNode::spans(const Ray &ray, SpanList &out) const {

@@ -33,7 +33,14 @@ public:
 
   const SphereSet &set() const { return set_; }
 
-  bool intersect(const Ray &ray, double tMin, double tMax, SceneHit &hit) const override;
+  // Inline: SceneGeometry calls it directly when the set is its only bounded item.
+  bool intersect(const Ray &ray, double tMin, double tMax, SceneHit &hit) const override {
+    uint32_t id;
+    double t;
+    if (!set_.nearest(ray, tMin, tMax, id, t)) return false;
+    hit = {t, leaves_[id].get(), Hit{t, 0, 0}, false};
+    return true;
+  }
   void spans(const Ray &ray, SpanList &out) const override;
   void crossings(const Ray &ray, CrossingList &out) const override;
   bool inside(Vec3 p) const override;

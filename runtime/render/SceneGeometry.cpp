@@ -311,6 +311,8 @@ void SceneGeometry::buildObjects(size_t count, ObjectAt objectAt, bool keepRange
     if (keepRanges) objectLeaves_.push_back({first, uint32_t(leaves_.size()) - first});
   }
   if (compactSpheres_->finish()) bounded_.push_back(compactSpheres_);
+  spheresOnly_ = bounded_.size() == 1 && bounded_[0] == compactSpheres_;
+  unboundedOpaque_ = std::all_of(unbounded_.begin(), unbounded_.end(), [](const GeoNode *n) { return n->opaque; });
   std::vector<Bounds3> boxes;
   boxes.reserve(bounded_.size());
   for (const GeoNode *n : bounded_) boxes.push_back(n->bounds);
@@ -364,6 +366,8 @@ bool SceneGeometry::nearestHere(const Ray &ray, double tMin, double tMax, SceneH
       found = true;
     }
   }
+  // The same query as the one-item tree's below, whose box test only filters.
+  if (spheresOnly_) return compactSpheres_->CompactSphereNode::intersect(ray, tMin, tMax, hit) || found;
   bvh_.traverse(ray, tMin, tMax, [&](uint32_t prim, double &tFar) {
     if (bounded_[prim]->intersect(ray, tMin, tFar, hit)) {
       tFar = hit.t;
@@ -421,6 +425,10 @@ Color SceneGeometry::transmittanceHere(const Ray &ray, double tMin, double tMax)
   };
   for (const GeoNode *n : unbounded_)
     if (visit(*n)) return {0, 0, 0};
+  // Only opaque nodes so far: t is exactly 1 (a product of ones), and the
+  // spheres leave it 1 or make it 0.
+  if (spheresOnly_ && unboundedOpaque_)
+    return compactSpheres_->occluded(ray, tMin, tMax) ? Color{0, 0, 0} : Color{1, 1, 1};
   double far = tMax;
   bool blocked = false;
   bvh_.traverse(ray, tMin, far, [&](uint32_t prim, double &) {

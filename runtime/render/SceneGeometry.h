@@ -171,6 +171,12 @@ private:
   Bvh bvh_;
   // The top-level untransformed opaque spheres, one item of bvh_ (owned by nodes_).
   CompactSphereNode *compactSpheres_ = nullptr;
+  // The sphere set is bvh_'s only item (a field of spheres over unbounded
+  // planes): queries go to it directly, without the one-item tree and the
+  // virtual call; unboundedOpaque_: every unbounded node is opaque, so a
+  // shadow ray's transmittance is 0 or 1 whatever the order of the tests.
+  bool spheresOnly_ = false;
+  bool unboundedOpaque_ = true;
   std::vector<LeafRange> objectLeaves_;   // by object built from
   const SceneGeometry *fixed_ = nullptr;  // an animation's unmoving objects (buildFrame)
 };
