@@ -42,6 +42,17 @@ if(VIDEO_SOURCES AND FFMPEG_FOUND)
   target_link_libraries(imagin_video PUBLIC imagin_render ${CMAKE_DL_LIBS})
 endif()
 
+# Every function and datum of the runtime in its own section, so that the
+# linker of render executables (--gc-sections, compiler/codegen/
+# ExecutableLinker.cpp) drops what the scene's module does not reach: the
+# fifteen tracer variants it does not name (Integrator.h), and with them fog,
+# refraction and Fresnel code a scene without fog or transparency never runs.
+foreach(lib imagin_math imagin_scene imagin_render imagin_exe_main imagin_video)
+  if(TARGET ${lib})
+    target_compile_options(${lib} PRIVATE -ffunction-sections -fdata-sections)
+  endif()
+endforeach()
+
 # imaginc --jit and render executables write animations (numbered pictures,
 # videos) and tiles through imagin_video: FFmpeg's libraries are required.
 if(TARGET imagin_exe_main)

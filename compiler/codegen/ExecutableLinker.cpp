@@ -121,6 +121,10 @@ bool linkExecutable(const std::string &objectPath, const std::string &outputPath
   // The runtime libraries carry debug information (RelWithDebInfo builds):
   // leaving it out of the executable halves the link time and the file.
   args.push_back("-Wl,--strip-debug");
+  // The runtime is compiled with one section per function and datum: keep
+  // only what main() and the module reach (the one tracer variant the scene's
+  // descriptor names, not all sixteen).
+  args.push_back("-Wl,--gc-sections");
   args.push_back("-Wl,--start-group");
   args.insert(args.end(), libs.begin(), libs.end());
   args.push_back("-Wl,--end-group");

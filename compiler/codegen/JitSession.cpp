@@ -2,6 +2,7 @@
 
 #include "compiler/codegen/AbiSymbols.h"
 #include "compiler/codegen/Optimizer.h"
+#include "runtime/render/Integrator.h"
 
 #include <llvm/ExecutionEngine/Orc/Core.h>
 #include <llvm/ExecutionEngine/Orc/JITTargetMachineBuilder.h>
@@ -57,6 +58,10 @@ std::unique_ptr<JitSession> JitSession::create(const CodegenOptions &options, st
         llvm::orc::ExecutorAddr::fromPtr(sym.address),
         llvm::JITSymbolFlags::Exported | llvm::JITSymbolFlags::Callable};
   }
+  // The tracer variants a module's descriptor may name (data, not functions).
+  for (const TracerSymbol &t : tracerSymbols())
+    symbols[session->jit_->mangleAndIntern(t.name)] = {llvm::orc::ExecutorAddr::fromPtr(t.variant),
+                                                       llvm::JITSymbolFlags::Exported};
   if (auto err = session->jit_->getMainJITDylib().define(llvm::orc::absoluteSymbols(std::move(symbols)))) {
     error = message(std::move(err));
     return nullptr;

@@ -5,6 +5,7 @@
 #include "compiler/codegen/SceneEmbedding.h"
 #include "ir/FrameSlice.h"
 #include "runtime/exe/CompiledScene.h"
+#include "runtime/render/Integrator.h"
 
 #include <llvm/IR/Constants.h>
 #include <llvm/IR/GlobalVariable.h>
@@ -123,6 +124,25 @@ void defineMain(llvm::Module &module, llvm::GlobalVariable *descriptor) {
   b.CreateRet(b.CreateCall(run, {mainFn->getArg(0), mainFn->getArg(1), descriptor}));
 }
 
+// The tracer variant the module names (ImgCompiledScene::tracer). A static
+// scene gets the one with exactly the features it needs, computed by the
+// function the renderer uses (tracerFeaturesOfScene), so that the executable
+// links that variant alone; a scene that reads clock, or whose static form is
+// valid for one seed only, gets the dispatcher; --no-specialize the variant
+// with every feature.
+std::string tracerSymbolFor(const ModulePlan &plan) {
+  if (!plan.specialize) return tracerVariantSymbol(kAllTracerFeatures);
+  if (plan.scene && !plan.sceneDependsOnSeed) return tracerVariantSymbol(tracerFeaturesOfScene(*plan.scene));
+  return kTracerDispatchSymbol;
+}
+
+// An external constant of the runtime's (opaque here: only its address is used).
+llvm::Constant *runtimeConstant(llvm::Module &module, const std::string &name) {
+  if (llvm::GlobalVariable *gv = module.getNamedGlobal(name)) return gv;
+  return new llvm::GlobalVariable(module, llvm::Type::getInt8Ty(module.getContext()), true,
+                                  llvm::GlobalValue::ExternalLinkage, nullptr, name);
+}
+
 } // namespace
 
 bool moduleUsesRandom(const ir::Module &ir) {
@@ -170,6 +190,8 @@ std::unique_ptr<llvm::Module> emitModule(llvm::LLVMContext &context, const ir::M
   }
   std::vector<std::string> globalNames;
   for (const ir::Global &g : ir.globals) globalNames.push_back(g.name);
+  report.tracerSymbol = tracerSymbolFor(plan);
+  llvm::Constant *tracer = runtimeConstant(*module, report.tracerSymbol);
   uint32_t flags = plan.sceneDependsOnSeed ? IMG_SCENE_STATIC_DEPENDS_ON_SEED : 0;
   const std::vector<uint32_t> frameSites = ir::findFrameSlice(ir).sites;
   llvm::GlobalVariable *descriptor = d.define({d.u32(IMG_COMPILED_SCENE_VERSION), d.u32(flags), state.string(plan.sceneName), sceneData,
@@ -178,7 +200,8 @@ std::unique_ptr<llvm::Module> emitModule(llvm::LLVMContext &context, const ir::M
             d.u32(ir.files.size()), d.stringArray(ir.files, "files"), d.u32(ir.locations.size()),
             d.locations(), d.u32(plan.searchPath.size()), d.stringArray(plan.searchPath, "search.path"),
             frameScript ? static_cast<llvm::Constant *>(frameScript) : d.null(),
-            d.u32(frameScript ? frameSites.size() : 0), frameScript ? d.u32Array(frameSites, "frame.sites") : d.null()});
+            d.u32(frameScript ? frameSites.size() : 0), frameScript ? d.u32Array(frameSites, "frame.sites") : d.null(),
+            tracer});
 
   if (plan.defineMain) defineMain(*module, descriptor);
 

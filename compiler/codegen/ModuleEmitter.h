@@ -34,6 +34,7 @@ struct ModulePlan {
 struct ModuleReport {
   ShaderStats shaders;
   size_t embeddedSceneBytes = 0;
+  std::string tracerSymbol;          // the tracer variant the descriptor names
 };
 
 std::unique_ptr<llvm::Module> emitModule(llvm::LLVMContext &context, const ir::Module &ir,

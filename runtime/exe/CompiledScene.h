@@ -21,7 +21,10 @@
 extern "C" {
 #endif
 
-#define IMG_COMPILED_SCENE_VERSION 2u
+#define IMG_COMPILED_SCENE_VERSION 3u
+
+// A variant of the tracer (runtime/render/Integrator.h), opaque here.
+typedef struct ImgTracerVariant ImgTracerVariant;
 
 typedef struct ImgSourceLocation {
   uint32_t file, line, column, length;
@@ -58,6 +61,11 @@ typedef struct ImgCompiledScene {
   int (*frame_script)(ImgContext *ctx);
   uint32_t frame_site_count;
   const uint32_t *frame_site_locs;
+  // The tracer variant the scene needs (img_tracer_none, img_tracer_fog, …),
+  // chosen by the compiler for a static scene; img_tracer_dispatch (chosen per
+  // frame) for a scene that reads clock or draws random numbers. The module
+  // names no other, so an executable links only this one.
+  const ImgTracerVariant *tracer;
 } ImgCompiledScene;
 
 // The static scene was built with rnd/irnd: it is valid only for `static_seed`;

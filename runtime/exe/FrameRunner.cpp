@@ -41,7 +41,8 @@ public:
     std::string error;
     RenderStats rs;
     auto start = Clock::now();
-    if (!renderImage(scene, options, image, error, &rs, warner())) {
+    if (!compiled_.tracer) error = "the compiled scene names no tracer variant";
+    if (!compiled_.tracer || !renderImageWith(*compiled_.tracer, scene, options, image, error, &rs, warner())) {
       reportSceneMessage(compiled_, settings_, 0, "error", error);
       return false;
     }

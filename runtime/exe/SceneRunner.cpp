@@ -176,7 +176,10 @@ int runCompiledScene(const ImgCompiledScene &compiled, const SceneRunSettings &s
   auto warn = [&](uint32_t loc, const std::string &msg) {
     report(compiled, settings, loc, "warning", msg);
   };
-  if (!render(scene, options, error, nullptr, warn)) {
+  // The variant the module names (ImgCompiledScene::tracer): render() would
+  // link every variant into the executable.
+  if (!compiled.tracer) error = "the compiled scene names no tracer variant";
+  if (!compiled.tracer || !renderWith(*compiled.tracer, scene, options, error, nullptr, warn)) {
     report(compiled, settings, 0, "error", error);
     return 1;
   }

@@ -62,23 +62,38 @@ std::string tracerFeatureNames(unsigned features) {
   return s.empty() ? "none" : s;
 }
 
-Integrator::Integrator(const Scene &scene, const SceneGeometry &geometry, const RenderOptions &options)
+std::string tracerVariantSymbol(unsigned features) {
+  std::string s = "img_tracer_" + tracerFeatureNames(features & kAllTracerFeatures);
+  for (char &c : s)
+    if (c == '+') c = '_';
+  return s;
+}
+
+unsigned tracerFeaturesOfScene(const Scene &scene) {
+  SceneGeometry geometry;
+  geometry.build(scene.objects, {});
+  return tracerFeaturesOf(scene, geometry);
+}
+
+const ImgTracerVariant *resolveTracer(const ImgTracerVariant &linked, unsigned needed, std::string &error) {
+  needed &= kAllTracerFeatures;
+  if (linked.choices) return linked.choices[needed];
+  if ((needed & ~linked.features) == 0 && linked.radiance) return &linked;
+  error = "internal error: the scene needs the tracer features " + tracerFeatureNames(needed) +
+          " but the compiled program links only the variant " + tracerVariantSymbol(linked.features);
+  return nullptr;
+}
+
+Integrator::Integrator(const Scene &scene, const SceneGeometry &geometry, const RenderOptions &options,
+                       const ImgTracerVariant &variant)
     : scene_(scene), geometry_(geometry), options_(options) {
   for (const Light &l : scene.lights) lights_.emplace_back(l);
   // About 16 shadow rays per light per pixel in all, stratified over the light's
   // extent by the (0,2)-sequence; more pixel samples need fewer each.
   int spp = std::max(1, options.spp);
   shadowSamples_ = std::max(1, (16 + spp - 1) / spp);
-  features_ = options.genericTracer ? kAllTracerFeatures : tracerFeaturesOf(scene, geometry);
-  radiance_ = variant(features_);
-}
-
-// Every combination of TracerFeature bits, instantiated here.
-Integrator::RadianceFn Integrator::variant(unsigned features) {
-  static const auto table = []<size_t... I>(std::index_sequence<I...>) {
-    return std::array<RadianceFn, sizeof...(I)>{&Integrator::radianceOf<unsigned(I)>...};
-  }(std::make_index_sequence<kAllTracerFeatures + 1>{});
-  return table[features & kAllTracerFeatures];
+  features_ = variant.features;
+  radiance_ = variant.radiance;
 }
 
 Color Integrator::radiance(const Ray &ray, const PixelSampler &sampler, uint32_t sampleIndex,
@@ -285,6 +300,71 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
   }
   return c;
   }
+}
+
+} // namespace imagin
+
+// The sixteen variants as C symbols, and the dispatcher over them. Each is
+// its own data section (-fdata-sections): a render executable keeps the one
+// its module names and the template instantiation it reaches, and
+// --gc-sections drops the rest (with applyFogs, Fresnel and refraction when
+// no kept variant calls them).
+extern "C" {
+#define IMAGIN_TRACER_VARIANT(name, bits) \
+  extern const ImgTracerVariant name;     \
+  const ImgTracerVariant name = {bits, &imagin::Integrator::radianceOf<bits>, nullptr};
+IMAGIN_TRACER_VARIANT(img_tracer_none, 0u)
+IMAGIN_TRACER_VARIANT(img_tracer_fog, 1u)
+IMAGIN_TRACER_VARIANT(img_tracer_reflection, 2u)
+IMAGIN_TRACER_VARIANT(img_tracer_fog_reflection, 3u)
+IMAGIN_TRACER_VARIANT(img_tracer_transparency, 4u)
+IMAGIN_TRACER_VARIANT(img_tracer_fog_transparency, 5u)
+IMAGIN_TRACER_VARIANT(img_tracer_reflection_transparency, 6u)
+IMAGIN_TRACER_VARIANT(img_tracer_fog_reflection_transparency, 7u)
+IMAGIN_TRACER_VARIANT(img_tracer_bumps, 8u)
+IMAGIN_TRACER_VARIANT(img_tracer_fog_bumps, 9u)
+IMAGIN_TRACER_VARIANT(img_tracer_reflection_bumps, 10u)
+IMAGIN_TRACER_VARIANT(img_tracer_fog_reflection_bumps, 11u)
+IMAGIN_TRACER_VARIANT(img_tracer_transparency_bumps, 12u)
+IMAGIN_TRACER_VARIANT(img_tracer_fog_transparency_bumps, 13u)
+IMAGIN_TRACER_VARIANT(img_tracer_reflection_transparency_bumps, 14u)
+IMAGIN_TRACER_VARIANT(img_tracer_fog_reflection_transparency_bumps, 15u)
+#undef IMAGIN_TRACER_VARIANT
+
+static const ImgTracerVariant *const kTracerChoices[] = {
+    &img_tracer_none, &img_tracer_fog, &img_tracer_reflection, &img_tracer_fog_reflection,
+    &img_tracer_transparency, &img_tracer_fog_transparency, &img_tracer_reflection_transparency,
+    &img_tracer_fog_reflection_transparency, &img_tracer_bumps, &img_tracer_fog_bumps,
+    &img_tracer_reflection_bumps, &img_tracer_fog_reflection_bumps, &img_tracer_transparency_bumps,
+    &img_tracer_fog_transparency_bumps, &img_tracer_reflection_transparency_bumps,
+    &img_tracer_fog_reflection_transparency_bumps};
+static_assert(std::size(kTracerChoices) == imagin::kAllTracerFeatures + 1);
+
+extern const ImgTracerVariant img_tracer_dispatch;
+const ImgTracerVariant img_tracer_dispatch = {imagin::kAllTracerFeatures, nullptr, kTracerChoices};
+}
+
+namespace imagin {
+
+std::span<const TracerSymbol> tracerSymbols() {
+  // The names as the definitions above spell them (a unit test checks that
+  // they are tracerVariantSymbol's).
+#define IMAGIN_TRACER_SYMBOL(name) {#name, &name}
+  static const TracerSymbol table[] = {
+      IMAGIN_TRACER_SYMBOL(img_tracer_none), IMAGIN_TRACER_SYMBOL(img_tracer_fog),
+      IMAGIN_TRACER_SYMBOL(img_tracer_reflection), IMAGIN_TRACER_SYMBOL(img_tracer_fog_reflection),
+      IMAGIN_TRACER_SYMBOL(img_tracer_transparency), IMAGIN_TRACER_SYMBOL(img_tracer_fog_transparency),
+      IMAGIN_TRACER_SYMBOL(img_tracer_reflection_transparency),
+      IMAGIN_TRACER_SYMBOL(img_tracer_fog_reflection_transparency), IMAGIN_TRACER_SYMBOL(img_tracer_bumps),
+      IMAGIN_TRACER_SYMBOL(img_tracer_fog_bumps), IMAGIN_TRACER_SYMBOL(img_tracer_reflection_bumps),
+      IMAGIN_TRACER_SYMBOL(img_tracer_fog_reflection_bumps), IMAGIN_TRACER_SYMBOL(img_tracer_transparency_bumps),
+      IMAGIN_TRACER_SYMBOL(img_tracer_fog_transparency_bumps),
+      IMAGIN_TRACER_SYMBOL(img_tracer_reflection_transparency_bumps),
+      IMAGIN_TRACER_SYMBOL(img_tracer_fog_reflection_transparency_bumps),
+      IMAGIN_TRACER_SYMBOL(img_tracer_dispatch)};
+#undef IMAGIN_TRACER_SYMBOL
+  static_assert(std::size(table) == kAllTracerFeatures + 2);
+  return table;
 }
 
 } // namespace imagin

@@ -14,8 +14,11 @@
 #include "runtime/render/SceneGeometry.h"
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
+
+struct ImgTracerVariant;   // below
 
 namespace imagin {
 
@@ -25,6 +28,13 @@ namespace imagin {
 // code with no trace of them (no per-ray test, no dead branch in the hot
 // loop). RenderOptions::genericTracer (--no-specialize) runs the variant with
 // every feature, for the benchmark's comparison; both give the same pixels.
+//
+// Each variant is a C symbol (ImgTracerVariant below: img_tracer_none,
+// img_tracer_fog_reflection, …) so that a compiled scene can name the one it
+// needs and a render executable links that one alone (the runtime is built
+// with -ffunction-sections -fdata-sections and linked with --gc-sections);
+// img_tracer_dispatch picks one per render from all sixteen and is what
+// render()/renderImage() and clock-dependent scenes use.
 enum TracerFeature : unsigned {
   kTraceFog = 1u << 0,            // fog or ground fog
   kTraceReflection = 1u << 1,     // some material reflects (mirror rays)
@@ -37,12 +47,35 @@ constexpr unsigned kAllTracerFeatures = 15;
 unsigned tracerFeaturesOf(const Scene &scene, const SceneGeometry &geometry);
 // "fog+reflection", "none", ….
 std::string tracerFeatureNames(unsigned features);
+// The C symbol of the variant with exactly `features`: "img_tracer_none",
+// "img_tracer_fog_reflection", … (bits in TracerFeature order).
+std::string tracerVariantSymbol(unsigned features);
+// The symbol of the run-time dispatcher.
+inline constexpr const char *kTracerDispatchSymbol = "img_tracer_dispatch";
+// The features a static scene needs, as tracerFeaturesOf computes them when it
+// is rendered: builds the scene's geometry (no warnings) and asks it. The
+// compiler calls this to pick the variant a compiled scene links.
+unsigned tracerFeaturesOfScene(const Scene &scene);
+// Every variant and the dispatcher by symbol (the JIT defines them for the
+// modules it loads). Referencing this links all sixteen.
+struct TracerSymbol {
+  const char *name;
+  const ImgTracerVariant *variant;
+};
+std::span<const TracerSymbol> tracerSymbols();
+// The variant to run: the dispatcher's choice for `needed`, or `linked` itself
+// when it has every needed feature. Null with a message when it lacks one (a
+// compiled scene whose compile-time features disagree with the run time's:
+// rendering without them would give wrong pictures).
+const ImgTracerVariant *resolveTracer(const ImgTracerVariant &linked, unsigned needed, std::string &error);
 
 class Integrator {
 public:
   static constexpr double kCutoff = 1.0 / 512;
 
-  Integrator(const Scene &scene, const SceneGeometry &geometry, const RenderOptions &options);
+  // `variant`: a fixed variant (resolveTracer's result, not the dispatcher).
+  Integrator(const Scene &scene, const SceneGeometry &geometry, const RenderOptions &options,
+             const ImgTracerVariant &variant);
 
   // Radiance along a primary ray for sample `sampleIndex` of the pixel.
   Color radiance(const Ray &ray, const PixelSampler &sampler, uint32_t sampleIndex, uint64_t &rays) const;
@@ -62,16 +95,18 @@ private:
     uint32_t sampleIndex;
     uint64_t &rays;
   };
+public:
+  // Variant F's entry (ImgTracerVariant::radiance).
   template <unsigned F>
   Color radianceOf(const Ray &ray, const PixelSampler &sampler, uint32_t sampleIndex, uint64_t &rays) const;
+  using RadianceFn = Color (Integrator::*)(const Ray &, const PixelSampler &, uint32_t, uint64_t &) const;
+
+private:
   template <unsigned F>
   Color trace(const Ray &ray, int depth, double weight, Medium medium, Context &ctx) const;
   template <unsigned F>
   Color shade(const Ray &ray, const SceneHit &hit, int depth, double weight, Medium medium,
               Context &ctx) const;
-
-  using RadianceFn = Color (Integrator::*)(const Ray &, const PixelSampler &, uint32_t, uint64_t &) const;
-  static RadianceFn variant(unsigned features);
 
   const Scene &scene_;
   const SceneGeometry &geometry_;
@@ -88,3 +123,15 @@ private:
 double surfaceOffset(Vec3 p, double travelled);
 
 } // namespace imagin
+
+// A tracer variant as a compiled scene names it (CompiledScene.h declares the
+// type opaque). A fixed variant has `radiance` and no `choices`; the
+// dispatcher has `choices`, indexed by TracerFeature bits, and no `radiance`.
+struct ImgTracerVariant {
+  unsigned features;
+  imagin::Integrator::RadianceFn radiance;
+  const ImgTracerVariant *const *choices;
+};
+
+// The dispatcher (render() and renderImage() trace with it).
+extern "C" const ImgTracerVariant img_tracer_dispatch;

@@ -11,4 +11,9 @@ bool renderImage(const Scene &scene, const RenderOptions &options, Image &image,
                  RenderStats *stats = nullptr,
                  const std::function<void(uint32_t locId, const std::string &)> &warn = {});
 
+// As renderImage(), tracing with `tracer` (renderWith in Renderer.h).
+bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const RenderOptions &options,
+                     Image &image, std::string &error, RenderStats *stats = nullptr,
+                     const std::function<void(uint32_t locId, const std::string &)> &warn = {});
+
 } // namespace imagin

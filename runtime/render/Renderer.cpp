@@ -22,8 +22,9 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
 
 } // namespace
 
-bool renderImage(const Scene &scene, const RenderOptions &options, Image &image, std::string &error,
-                 RenderStats *stats, const std::function<void(uint32_t, const std::string &)> &warn) {
+bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const RenderOptions &options,
+                     Image &image, std::string &error, RenderStats *stats,
+                     const std::function<void(uint32_t, const std::string &)> &warn) {
   if (!scene.camera) {
     error = "the scene has no camera";
     return false;
@@ -56,7 +57,7 @@ bool renderImage(const Scene &scene, const RenderOptions &options, Image &image,
     RenderOptions whole = options;
     whole.cropWidth = whole.cropHeight = 0;
     Image full;
-    if (!renderImage(scene, whole, full, error, stats, warn)) return false;
+    if (!renderImageWith(tracer, scene, whole, full, error, stats, warn)) return false;
     image = Image(options.cropWidth, options.cropHeight);
     for (int y = 0; y < image.height; ++y)
       for (int x = 0; x < image.width; ++x) image.at(x, y) = full.at(options.cropX + x, options.cropY + y);
@@ -79,7 +80,10 @@ bool renderImage(const Scene &scene, const RenderOptions &options, Image &image,
   RenderOptions opts = options;
   if (opts.maxDepth < 0) opts.maxDepth = 0;
   if (adaptive) opts.spp = opts.sppMax;   // shadow samples per pixel sample as for sppMax
-  Integrator integrator(scene, geometry, opts);
+  const ImgTracerVariant *variant =
+      resolveTracer(tracer, opts.genericTracer ? kAllTracerFeatures : tracerFeaturesOf(scene, geometry), error);
+  if (!variant) return false;
+  Integrator integrator(scene, geometry, opts, *variant);
   image = Image(regionWidth, regionHeight);
   const int threads = resolveThreadCount(options.threads);
   std::vector<uint64_t> rays(size_t(threads) * 8, 0);   // padded against false sharing
@@ -133,14 +137,29 @@ bool renderImage(const Scene &scene, const RenderOptions &options, Image &image,
   return true;
 }
 
+// render() and renderImage() pick the variant at run time: they reference the
+// dispatcher, hence all sixteen variants. Render executables call the *With
+// forms only, so that --gc-sections drops these two and the variants their
+// module does not name.
+bool renderImage(const Scene &scene, const RenderOptions &options, Image &image, std::string &error,
+                 RenderStats *stats, const std::function<void(uint32_t, const std::string &)> &warn) {
+  return renderImageWith(img_tracer_dispatch, scene, options, image, error, stats, warn);
+}
+
 bool render(const Scene &scene, const RenderOptions &options, std::string &error, RenderStats *stats,
             const std::function<void(uint32_t, const std::string &)> &warn) {
+  return renderWith(img_tracer_dispatch, scene, options, error, stats, warn);
+}
+
+bool renderWith(const ImgTracerVariant &tracer, const Scene &scene, const RenderOptions &options,
+                std::string &error, RenderStats *stats,
+                const std::function<void(uint32_t, const std::string &)> &warn) {
   if (options.output.empty()) {
     error = "no output file given";
     return false;
   }
   Image image;
-  if (!renderImage(scene, options, image, error, stats, warn)) return false;
+  if (!renderImageWith(tracer, scene, options, image, error, stats, warn)) return false;
   int bits = options.pngDepth == 16 ? 16 : 8;
   return writeImage(image, options.output, bits, error);
 }

@@ -8,6 +8,8 @@
 #include <functional>
 #include <string>
 
+struct ImgTracerVariant;   // Integrator.h: one variant of the tracer, or the dispatcher
+
 namespace imagin {
 
 struct FrameObjects;   // SceneGeometry.h
@@ -56,5 +58,13 @@ struct RenderStats {
 bool render(const Scene &scene, const RenderOptions &options, std::string &error,
             RenderStats *stats = nullptr,
             const std::function<void(uint32_t locId, const std::string &)> &warn = {});
+
+// As render(), tracing with `tracer`: the variant a compiled scene names
+// (ImgCompiledScene::tracer), or the dispatcher. render() is this with the
+// dispatcher; render executables call this form so that they link only the
+// variant their module names (Integrator.h).
+bool renderWith(const ImgTracerVariant &tracer, const Scene &scene, const RenderOptions &options,
+                std::string &error, RenderStats *stats = nullptr,
+                const std::function<void(uint32_t locId, const std::string &)> &warn = {});
 
 } // namespace imagin
