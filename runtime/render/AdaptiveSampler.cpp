@@ -95,7 +95,8 @@ void renderAdaptive(const CameraModel &camera, const Integrator &integrator, con
               Color head{0, 0, 0}, tail{0, 0, 0};
               for (uint32_t s = first; s < first + add; ++s) {
                 Sample2 pix = sampler.get(PixelSampler::kPixelPair, s);
-                Sample2 lens = sampler.get(PixelSampler::kLensPair, s);
+                Sample2 lens = camera.hasDepthOfField() ? sampler.get(PixelSampler::kLensPair, s)
+                                                        : Sample2{0.5, 0.5};   // a pinhole ignores it
                 Ray ray;
                 Color c{0, 0, 0};
                 if (camera.primaryRay(x + pix.x, y + pix.y, lens, ray))   // else outside a fullfisheye

@@ -111,7 +111,9 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
             for (int s = 0; s < spp; ++s) {
               // One sample sits at the pixel's center; more are spread over it.
               Sample2 pix = spp == 1 ? Sample2{0.5, 0.5} : sampler.get(PixelSampler::kPixelPair, uint32_t(s));
-              Sample2 lens = sampler.get(PixelSampler::kLensPair, uint32_t(s));
+              // A pinhole camera ignores the lens sample: do not draw it.
+              Sample2 lens = camera.hasDepthOfField() ? sampler.get(PixelSampler::kLensPair, uint32_t(s))
+                                                      : Sample2{0.5, 0.5};
               Ray ray;
               if (!camera.primaryRay(x + pix.x, y + pix.y, lens, ray)) continue;   // outside a fullfisheye
               sum += integrator.radiance(ray, sampler, uint32_t(s), counter);

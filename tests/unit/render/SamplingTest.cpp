@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <vector>
 
 using namespace imagin;
 
@@ -62,4 +63,47 @@ TEST(Sampling, ErrorFallsFasterThanRandom) {
     errRandom += std::pow(b / n - ref, 2);
   }
   EXPECT_LT(errLd * 20, errRandom);   // Owen scrambling: O(n^-3) against O(n^-1) for smooth f
+}
+
+// The inline forms (bswap-based reversal, the superset transform for the
+// second dimension, the cancelled reversals) against their definitions: the
+// bit loop over the direction numbers and the scramble written out in full.
+namespace {
+uint32_t reverseByBits(uint32_t x) {
+  uint32_t r = 0;
+  for (int b = 0; b < 32; ++b) r |= ((x >> b) & 1u) << (31 - b);
+  return r;
+}
+uint32_t sobolDim1ByDirections(uint32_t i) {
+  uint32_t r = 0;
+  for (uint32_t v = 1u << 31; i; i >>= 1, v ^= v >> 1)
+    if (i & 1) r ^= v;
+  return r;
+}
+uint32_t owenByDefinition(uint32_t x, uint32_t seed) {
+  x = reverseByBits(x);
+  x ^= x * 0x3d20adeau;
+  x += seed;
+  x *= (seed >> 16) | 1u;
+  x ^= x * 0x05526c56u;
+  x ^= x * 0x53a22864u;
+  return reverseByBits(x);
+}
+} // namespace
+
+TEST(Sampling, InlineFormsEqualTheirDefinitions) {
+  uint64_t state = 12345;
+  auto next = [&] { return uint32_t((state = state * 6364136223846793005ull + 1442695040888963407ull) >> 32); };
+  std::vector<uint32_t> values = {0u, 1u, 2u, 3u, 0x80000000u, 0xffffffffu, 0x7fffffffu, 0xaaaaaaaau};
+  for (int k = 0; k < 20000; ++k) values.push_back(next());
+  for (uint32_t v : values) {
+    ASSERT_EQ(reverseBits32(v), reverseByBits(v));
+    ASSERT_EQ(sobolDim1(v), sobolDim1ByDirections(v)) << v;
+    uint32_t seed = next();
+    ASSERT_EQ(owenScramble(v, seed), owenByDefinition(v, seed));
+    Sample2 s = sampleOwenSobol2(v, seed);
+    uint32_t i = owenByDefinition(v, hash32(seed, 0x5bd1e995u));
+    EXPECT_EQ(s.x, owenByDefinition(reverseByBits(i), hash32(seed, 1)) / 4294967296.0);
+    EXPECT_EQ(s.y, owenByDefinition(sobolDim1ByDirections(i), hash32(seed, 2)) / 4294967296.0);
+  }
 }
