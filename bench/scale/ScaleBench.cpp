@@ -1,5 +1,6 @@
 // Scale of the tracer (issue 7): for 10^3 … 10^6 random spheres over a floor
-//  - the geometry + BVH build time (wall, single thread),
+//  - the geometry + BVH build time (wall, and CPU of all threads: the BVH
+//    build of large sets runs on two),
 //  - the heap bytes per sphere of the renderer's structures (shapes, leaves,
 //    compact sphere records, trees: the heap growth across SceneGeometry::build,
 //    measured with mallinfo2, the Scene itself excluded),
@@ -8,7 +9,7 @@
 //  - the cost of a bare nearest-hit query (no shading) per primary ray, whose
 //    growth with n must be at most logarithmic: printed against log2(n).
 //
-//   scale_bench [--max N] [--threads T] [--width W --height H] [--quick]
+//   scale_bench [--min N] [--max N] [--threads T] [--width W --height H] [--quick]
 #include "SphereField.h"
 
 #include "runtime/render/CameraModel.h"
@@ -87,16 +88,17 @@ double nearestSeconds(const SceneGeometry &g, const CameraModel &cam, int w, int
 } // namespace
 
 int main(int argc, char **argv) {
-  int maxN = 1000000, width = 640, height = 480, threads = 2;
+  int minN = 1000, maxN = 1000000, width = 640, height = 480, threads = 2;
   for (int i = 1; i < argc; ++i) {
     auto next = [&] { return i + 1 < argc ? std::atoi(argv[++i]) : 0; };
     if (!std::strcmp(argv[i], "--max")) maxN = next();
+    else if (!std::strcmp(argv[i], "--min")) minN = std::max(1000, next());
     else if (!std::strcmp(argv[i], "--threads")) threads = next();
     else if (!std::strcmp(argv[i], "--width")) width = next();
     else if (!std::strcmp(argv[i], "--height")) height = next();
     else if (!std::strcmp(argv[i], "--quick")) { maxN = 10000; width = 160; height = 120; }
     else {
-      std::fprintf(stderr, "usage: scale_bench [--max N] [--threads T] [--width W] [--height H] [--quick]\n");
+      std::fprintf(stderr, "usage: scale_bench [--min N] [--max N] [--threads T] [--width W] [--height H] [--quick]\n");
       return 2;
     }
   }
@@ -105,13 +107,15 @@ int main(int argc, char **argv) {
   std::printf("%9s %9s %9s %10s %9s %11s %9s %10s %11s %9s\n", "objects", "build_s", "build_cpu", "B/sphere", "frame_s", "frame_cpu/T",
               "ns/ray", "query_ns", "query/log2n", "ratio");
   double firstPerLog = 0;
-  for (int n = 1000; n <= maxN; n *= 10) {
+  int first = 1000;
+  while (first < minN) first *= 10;
+  for (int n = first; n <= maxN; n *= 10) {
     Scene scene = bench::sphereField(n);
     size_t heap0 = heapInUse();
-    double t0 = now(), c0 = threadCpu();
+    double t0 = now(), c0 = processCpu();
     SceneGeometry g;
     g.build(scene.objects, {});
-    double build = now() - t0, buildCpu = threadCpu() - c0;
+    double build = now() - t0, buildCpu = processCpu() - c0;
     size_t heap1 = heapInUse();
     double perSphere = double(heap1 - heap0) / n;
 
@@ -140,14 +144,14 @@ int main(int argc, char **argv) {
       std::fprintf(stderr, "scale_bench: %s\n", error.c_str());
       return 1;
     }
-    // CPU seconds of the render without its build (one thread, measured above).
+    // CPU seconds of the render without its build (measured above).
     double frameCpu = processCpu() - f0 - buildCpu;
     double nsPerRay = frameCpu * 1e9 / double(stats.rays);
     std::printf("%9d %9.3f %9.3f %10.1f %9.3f %11.3f %9.1f %10.1f %11.2f %9.2f\n", n, build, buildCpu, perSphere,
                 stats.renderSeconds, frameCpu / threads, nsPerRay, queryNs, perLog, perLog / firstPerLog);
     std::fflush(stdout);
   }
-  std::printf("build_s: geometry and BVH, one thread; B/sphere: heap growth across the build / n;\n"
+  std::printf("build_s: geometry and BVH (wall; build_cpu: CPU of all threads); B/sphere: heap growth across the build / n;\n"
               "frame_s: wall time of the frame (build excluded); frame_cpu/T: its CPU time over the T threads\n"
               "(the wall time on T cores of its own); ns/ray: CPU ns per ray traced (shading included);\n"
               "query_ns: CPU ns per nearest-hit query of a primary ray (no shading);\n"

@@ -32,9 +32,11 @@ class CompactBvh {
 public:
   // Builds over `n` primitives whose boxes `boxOf` returns (bounded, non-empty).
   // `traversalCost` is the SAH cost of visiting a node relative to testing one
-  // primitive (2: a binary node is two box tests).
+  // primitive (2: a binary node is two box tests). Large builds use two threads
+  // unless `parallel` is false; the tree is the same either way (the same
+  // splits; only the numbering of the binary nodes differs).
   void build(uint32_t n, const std::function<Bounds3(uint32_t)> &boxOf, int maxLeafSize = 4,
-             float traversalCost = 2.0f);
+             float traversalCost = 2.0f, bool parallel = true);
 
   // order()[slot] is the primitive stored at `slot`: leaves refer to slots.
   const std::vector<uint32_t> &order() const { return order_; }

@@ -28,17 +28,28 @@ void SphereSet::build(Traversal traversal) {
     return Bounds3{c - r, c + r};
   }, kMaxLeafSpheres, kNodeCost);
   std::vector<double>().swap(radii_);
-  // Records in leaf order: a leaf's spheres are adjacent in memory.
+  // Records in leaf order: a leaf's spheres are adjacent in memory. Permuted
+  // in place, cycle by cycle (slot i takes the record at order[i]): no second
+  // copy of the records, whose fresh pages cost more than the moves at 10^6.
   const std::vector<uint32_t> &order = binary.order();
   {
-    std::vector<Record> sorted(n);
-    for (uint32_t i = 0; i < n; ++i) sorted[i] = records_[order[i]];
-    records_.swap(sorted);
-  }
-  {
-    std::vector<uint32_t> sorted(n);
-    for (uint32_t i = 0; i < n; ++i) sorted[i] = payload_[order[i]];
-    payload_.swap(sorted);
+    std::vector<bool> placed(n, false);
+    for (uint32_t i = 0; i < n; ++i) {
+      if (placed[i]) continue;
+      const Record record = records_[i];
+      const uint32_t payload = payload_[i];
+      uint32_t j = i;
+      for (;;) {
+        placed[j] = true;
+        const uint32_t k = order[j];
+        if (k == i) break;
+        records_[j] = records_[k];
+        payload_[j] = payload_[k];
+        j = k;
+      }
+      records_[j] = record;
+      payload_[j] = payload;
+    }
   }
   records_.shrink_to_fit();
   payload_.shrink_to_fit();

@@ -252,3 +252,29 @@ TEST(WideBvh, RaysBeyondTheFloatRangeTakeTheDoubleTest) {
   EXPECT_FALSE(WideRay(Ray{{0.5, 0.5, -5}, {1e-40, 0, 1}}, w).floatSafe);   // 1/d beyond floats
   EXPECT_FALSE(WideRay(Ray{{0.5, 0.5, -5}, {0, NAN, 1}}, w).floatSafe);
 }
+
+// Large builds split the top on one thread and build the subtrees below it on
+// two: the same tree as the sequential build (the same leaf order, and the
+// same wide tree, whose numbering follows the tree's shape alone).
+TEST(WideBvh, TwoThreadBuildMakesTheSequentialTree) {
+  std::vector<Bounds3> boxes = randomBoxes(150000, 23, 300, 1.5);
+  auto boxOf = [&](uint32_t i) { return boxes[i]; };
+  CompactBvh seq, par;
+  seq.build(uint32_t(boxes.size()), boxOf, 8, 3.0f, false);
+  par.build(uint32_t(boxes.size()), boxOf, 8, 3.0f, true);
+  ASSERT_EQ(seq.nodes().size(), par.nodes().size());
+  ASSERT_EQ(seq.order(), par.order());
+  WideBvh8 ws, wp;
+  ws.collapse(seq);
+  wp.collapse(par);
+  ASSERT_EQ(ws.nodes().size(), wp.nodes().size());
+  EXPECT_EQ(ws.depth(), wp.depth());
+  for (size_t i = 0; i < ws.nodes().size(); ++i) {
+    const WideBvhNode8 &a = ws.nodes()[i], &b = wp.nodes()[i];
+    for (int k = 0; k < 8; ++k) {
+      ASSERT_EQ(a.child[k], b.child[k]) << i;
+      ASSERT_EQ(a.count[k], b.count[k]) << i;
+      for (int r = 0; r < 6; ++r) ASSERT_EQ(a.box[r][k], b.box[r][k]) << i;
+    }
+  }
+}
