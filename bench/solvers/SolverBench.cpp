@@ -7,7 +7,9 @@
 // sturm off / on, and the polynomials that shape hands to the solver on the
 // same rays, recorded and replayed through the fast and the robust path.
 //
-// Usage: solvers_bench [repetitions]   (default 200 passes over 4096 inputs)
+// Usage: solvers_bench [repetitions [shapes]]   (default 200 passes over 4096
+// inputs, a quarter of that over the shapes' rays; `shapes`: only the
+// per-shape figures)
 #include "runtime/solvers/ClosedForm.h"
 #include "runtime/solvers/IntervalRoots.h"
 #include "runtime/solvers/RootSolver.h"
@@ -21,6 +23,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <time.h>
@@ -298,6 +301,10 @@ void benchShapes(int reps) {
 
 int main(int argc, char **argv) {
   int reps = argc > 1 ? std::max(1, std::atoi(argv[1])) : 200;
+  if (argc > 2 && std::string(argv[2]) == "shapes") {   // the per-shape figures alone
+    benchShapes(std::max(1, reps / 4));
+    return 0;
+  }
   benchRoots("quadratic", 2, reps);
   benchRoots("cubic (prism, sor)", 3, reps);
   benchRoots("quartic, 4 real", 4, reps);

@@ -99,6 +99,97 @@ inline void quadraticPair(double A, double B, double C, double disc, double &e0,
   if (e0 > e1) std::swap(e0, e1);
 }
 
+// Whether p(x + h), after Halley's step h from x, is certainly within p's
+// rounding bound at x, so that the confirming evaluation can be skipped.
+// Halley's step zeroes the Taylor expansion of p up to its second-order
+// term but for -h^3 f''^2 / (4 f'); with the third- and fourth-order terms
+// the residual is h^3 (p3 / 6 - f''^2 / (4 f')) + p4 h^4 / 24 plus terms of
+// order h^4 f''^3 / f'^2 (p3, p4 the third and fourth derivatives; a
+// polynomial of degree <= 4 has no higher ones). The test asks 8 times that
+// estimate, each part in absolute value (the f''^2 part doubled for the
+// neglected terms), to stay under the bound: no division, and it only fires
+// once h is far below the root's scale.
+template <int N> inline bool halleyLandsOnZero(const double *c, double x, double h, const Value &v) {
+  static_assert(N == 3 || N == 4, "Halley's shortcut is written for cubics and quartics");
+  const double third = N == 3 ? 6 * c[3] : 24 * c[4] * x + 6 * c[3];
+  const double fourth = N == 3 ? 0 : 24 * c[4];
+  const double ah = std::fabs(h), af = std::fabs(v.first), h3 = ah * ah * ah;
+  // Only where the expansion is dominated by its linear term (|h f''| far
+  // below |f'|; near a critical point it is not, and the estimate means
+  // nothing): there Halley's residual is exactly -f''^2 h^3 (1 - rho) / (4 f')
+  // with |rho| <= 2^-10 plus the higher derivatives' terms.
+  if (!(ah * std::fabs(v.second) <= 0x1p-10 * af)) return false;
+  // (the estimate) * |f'|
+  const double scaled = h3 * (std::fabs(third) * af * (1.0 / 6) + 0.5 * v.second * v.second) +
+                        std::fabs(fourth) * h3 * ah * af * (1.0 / 24);
+  return 8 * scaled <= v.bound * af;
+}
+
+// C(k, i) / C(n, i) for n <= 4: the weights that turn the scaled power
+// coefficients a_i h^i of p(t0 + h x) into its Bernstein coefficients on
+// x in [0, 1], b_k = sum_{i <= k} C(k, i) / C(n, i) a_i h^i.
+struct BernsteinWeights {
+  double w[5][5][5];
+  constexpr BernsteinWeights() : w{} {
+    for (int n = 1; n <= 4; ++n)
+      for (int k = 0; k <= n; ++k)
+        for (int i = 0; i <= k; ++i) w[n][k][i] = binomial(k, i) / binomial(n, i);
+  }
+  static constexpr double binomial(int n, int k) {
+    double b = 1;
+    for (int j = 0; j < k; ++j) b = b * (n - j) / (j + 1);
+    return b;
+  }
+};
+inline constexpr BernsteinWeights kBernsteinWeights{};
+
+// True when p (degree N) certainly has no root in [t0, t1]: its Bernstein
+// coefficients there all have one sign, each beyond a bound on its rounding
+// error (the same test and the same generous bound, 8 (n + 2) eps times the
+// sum of the magnitudes, as IntervalRoots.h's certainlyNoRootInInterval,
+// written out for one degree so that it costs a dozen or two flops: the
+// shapes solve from t0 = 0, where there is no Taylor shift to do).
+template <int N> inline bool bernsteinExcludes(const double *c, double t0, double t1) {
+  double a[N + 1], m[N + 1];
+#pragma GCC unroll 8
+  for (int i = 0; i <= N; ++i) {
+    a[i] = c[i];
+    m[i] = std::fabs(c[i]);
+  }
+  if (t0 != 0) {   // the Taylor shift to t0 (Horner steps), with the magnitudes of the terms
+    const double at0 = std::fabs(t0);
+#pragma GCC unroll 8
+    for (int k = 0; k < N; ++k)
+#pragma GCC unroll 8
+      for (int i = N - 1; i >= k; --i) {
+        a[i] = a[i] + t0 * a[i + 1];
+        m[i] = m[i] + at0 * m[i + 1];
+      }
+  }
+  const double h = t1 - t0;
+  double power = h;
+#pragma GCC unroll 8
+  for (int i = 1; i <= N; ++i) {
+    a[i] *= power;
+    m[i] *= power;
+    power *= h;
+  }
+  const double unit = kEps * 8 * (N + 2);
+  const bool positive = a[0] > 0;
+  if (!(std::fabs(a[0]) > unit * m[0])) return false;
+#pragma GCC unroll 8
+  for (int k = 1; k <= N; ++k) {
+    double b = a[0], mb = m[0];
+#pragma GCC unroll 8
+    for (int i = 1; i <= k; ++i) {
+      b += kBernsteinWeights.w[N][k][i] * a[i];
+      mb += kBernsteinWeights.w[N][k][i] * m[i];
+    }
+    if (!(std::fabs(b) > unit * mb) || (b > 0) != positive) return false;
+  }
+  return true;
+}
+
 // The root of p (degree N) in [lo, hi], where p is monotonic and changes
 // sign (p(lo) = fLo has sign sLo, p(hi) = fHi). Halley's iteration (cubic
 // convergence: from the false-position point, typically two steps and a
@@ -120,7 +211,11 @@ inline double monotoneRoot(const double *c, double lo, double hi, double fLo, do
     // Halley's step 2 f f' / (2 f'^2 - f f'').
     const double denominator = 2 * v.first * v.first - v.value * v.second;
     double next = denominator != 0 ? x - 2 * v.value * v.first / denominator : lo + 0.5 * width;
-    if (!(next > lo && next < hi)) next = lo + 0.5 * width;
+    if (!(next > lo && next < hi)) {
+      next = lo + 0.5 * width;
+    } else if (halleyLandsOnZero<N>(c, x, next - x, v)) {
+      return next;
+    }
     if (std::fabs(next - x) <= 2 * kEps * std::fabs(x)) return next;
     x = next;
   }

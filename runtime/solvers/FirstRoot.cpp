@@ -48,6 +48,41 @@ template <int N> struct FirstRootWalk {
   }
 };
 
+// Where a quartic's walk turns: the root c* of p' in [lo, hi] (p' monotonic
+// there, changing sign; dLo = p'(lo) of sign sLo), found only as precisely as
+// the walk needs. Halley's iteration on p' as monotoneRoot, with p evaluated
+// at each iterate x too (independent work, in parallel): x is good enough as
+// soon as the sign of p is the same on the whole current bracket, which
+// holds c*: |p(x) - p(c*)| <= |x - c*| |p'(x)| (p' is monotonic and zero at
+// c*), so |p(x)| beyond its rounding bound plus (hi - lo)(|p'(x)| + its
+// bound) settles it, usually one or two iterations before c* itself would
+// be resolved to the ulp. When the iteration does converge first, the usual
+// rule at an approximate critical point applies (kCriticalUnits).
+// Returns the sign of p there (0: too close to call) with x and p(x).
+int criticalSplit(const double *c, const double *d, double lo, double hi, double dLo, double dHi, int sLo,
+                  double floorWidth, double &x, double &value) {
+  x = lo + (hi - lo) * (dLo / (dLo - dHi));
+  if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+  for (int step = 0; step < kMaxSteps; ++step) {
+    const Value v = evaluate<3>(d, x);
+    const Value p = evaluate<4>(c, x);
+    value = p.value;
+    const double reach = std::fabs(p.value) - p.bound;
+    if (std::fabs(v.value) <= v.bound) return signBeyond(p, kCriticalUnits);   // x is c* in this precision
+    if ((v.value > 0) == (sLo > 0)) lo = x; else hi = x;
+    if (reach > (hi - lo) * (std::fabs(v.value) + v.bound)) return p.value > 0 ? 1 : -1;
+    const double width = hi - lo;
+    const double magnitude = std::max(std::fabs(lo), std::fabs(hi));
+    if (width <= 2 * kEps * magnitude || width <= floorWidth) return signBeyond(p, kCriticalUnits);
+    const double denominator = 2 * v.first * v.first - v.value * v.second;
+    double next = denominator != 0 ? x - 2 * v.value * v.first / denominator : lo + 0.5 * width;
+    if (!(next > lo && next < hi)) next = lo + 0.5 * width;
+    if (std::fabs(next - x) <= 2 * kEps * std::fabs(x)) return signBeyond(p, kCriticalUnits);
+    x = next;
+  }
+  return 0;   // no convergence: let the robust path decide
+}
+
 template <int N> bool startWalk(FirstRootWalk<N> &walk, const double *c, double t0, double t1) {
   walk.c = c;
   walk.floorWidth = kEps * std::max(std::fabs(t0), std::fabs(t1));
@@ -102,6 +137,9 @@ int quadraticFirst(double a, double b, double c, double t0, double t1, double *r
 }
 
 int cubicFirst(const double *c, double t0, double t1, double *root, bool &trusted) {
+  // A bound crossed without meeting the surface (a third of the surface of
+  // revolution's segment boxes): proven in a dozen flops.
+  if (bernsteinExcludes<3>(c, t0, t1)) return 0;
   FirstRootWalk<3> walk;
   if (!startWalk(walk, c, t0, t1)) return finish(walk, root, trusted);
   // Critical points: the roots of p' = A t^2 + 2 B t + C.
@@ -123,6 +161,8 @@ int cubicFirst(const double *c, double t0, double t1, double *root, bool &truste
 }
 
 int quarticFirst(const double *c, double t0, double t1, double *root, bool &trusted) {
+  // Most bound crossings of a thin torus hold no root: proven in two dozen flops.
+  if (bernsteinExcludes<4>(c, t0, t1)) return 0;
   FirstRootWalk<4> walk;
   auto done = [&] {
     trusted = walk.trusted;
@@ -170,13 +210,24 @@ int quarticFirst(const double *c, double t0, double t1, double *root, bool &trus
       return 0;
     }
     if (s != dSign) {
-      bool converged = true;
-      const double critical = monotoneRoot<3>(d, dLeft, x, dv.value, w.value, dSign, floorWidth, converged);
-      if (!converged) {
+      double critical, value;
+      const int sign = criticalSplit(c, d, dLeft, x, dv.value, w.value, dSign, floorWidth, critical, value);
+      if (sign == 0) {   // a tangent, a double root or a flat extremum at zero height
         trusted = false;
         return 0;
       }
-      if (critical > walk.left && critical < t1 && walk.next(critical, false)) return done();
+      if (sign != walk.leftSign) {
+        // The first sign change: one root in [left, critical] (p keeps its
+        // sign between critical and c*, so there is no other).
+        bool converged = true;
+        walk.root = monotoneRoot<4>(c, walk.left, critical, walk.leftValue, value, walk.leftSign, floorWidth,
+                                    converged);
+        walk.found = true;
+        walk.trusted = converged;
+        return done();
+      }
+      walk.left = critical;
+      walk.leftValue = value;
     }
     dLeft = x;
     dv = w;
