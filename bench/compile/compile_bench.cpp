@@ -154,7 +154,10 @@ void latency(const std::string &label, const std::string &text, int optLevel, in
 // wood-like: sqrt(x² + y²)·k + a·sin(z·f) with captured k, a, f; and a
 // 5-term sum of sines (a noise-like user function).
 // rings: arithmetic only, floor(sqrt(x² + y²)·k) mod 2 plus a ternary.
-ir::Module userFunctions(ir::FuncId &wood, ir::FuncId &waves, ir::FuncId &rings) {
+// checker3d: only arithmetic and exact operations (floor, %, round, a
+// Horner polynomial), no libm transcendental: the ratio of compiled
+// arithmetic to the evaluator's dispatch, with no shared libm time in it.
+ir::Module userFunctions(ir::FuncId &wood, ir::FuncId &waves, ir::FuncId &rings, ir::FuncId &checker3d) {
   ir::Module m;
   ir::FuncId main = ir::addFunction(m, "main", ir::FunctionKind::Script);
   ir::IRBuilder(m, main).ret();
@@ -201,12 +204,26 @@ ir::Module userFunctions(ir::FuncId &wood, ir::FuncId &waves, ir::FuncId &rings)
     b.setBlock(join);
     b.ret(b.loadLocal(out));
   }
+  checker3d = ir::addFunction(m, "checker3d", ir::FunctionKind::UserFunction, {"x", "y", "z", "k"});
+  {
+    ir::IRBuilder b(m, checker3d);
+    auto x = b.loadLocal(0), y = b.loadLocal(1), z = b.loadLocal(2), k = b.loadLocal(3);
+    auto cell = [&](ir::Reg v) { return b.math(ir::MathFn::Floor, {b.binary(Opcode::Mul, v, k)}); };
+    auto parity = b.binary(Opcode::Mod, b.binary(Opcode::Add, b.binary(Opcode::Add, cell(x), cell(y)), cell(z)),
+                           b.constant(2));
+    auto p = b.binary(Opcode::Add, b.binary(Opcode::Mul, x, b.constant(0.5)), y);
+    p = b.binary(Opcode::Sub, b.binary(Opcode::Mul, p, x), z);
+    p = b.binary(Opcode::Add, b.binary(Opcode::Mul, p, y), b.constant(0.25));
+    p = b.binary(Opcode::Add, b.binary(Opcode::Mul, p, z), x);
+    auto rounded = b.math(ir::MathFn::Round, {b.binary(Opcode::Sub, x, y)});
+    b.ret(b.binary(Opcode::Add, b.binary(Opcode::Add, parity, b.binary(Opcode::Mul, p, b.constant(0.125))), rounded));
+  }
   return m;
 }
 
 void perCallRatio(long calls) {
-  ir::FuncId wood, waves, rings;
-  ir::Module m = userFunctions(wood, waves, rings);
+  ir::FuncId wood, waves, rings, checker3d;
+  ir::Module m = userFunctions(wood, waves, rings, checker3d);
   CompileInput in;
   in.module = &m;
   in.clockDependent = true;
@@ -219,7 +236,8 @@ void perCallRatio(long calls) {
   const ShaderTable &t = *compiled->descriptor().shaders;
   for (auto [name, fn, captures] : {std::tuple{"wood (sqrt, sin, 3 captures)", wood, 3},
                                     std::tuple{"waves (5 sines)", waves, 0},
-                                    std::tuple{"rings (arithmetic, ternary)", rings, 1}}) {
+                                    std::tuple{"rings (arithmetic, ternary)", rings, 1},
+                                    std::tuple{"checker3d (floor, %, round, poly)", checker3d, 1}}) {
     double args[6] = {0, 0, 0, 8, 0.5, 3};
     double sink = 0, sink2 = 0, evalNs = 1e30, jitNs = 1e30;
     ImgUserFn native = t.user_functions[fn];

@@ -1,5 +1,7 @@
 #include "compiler/codegen/FunctionEmitter.h"
 
+#include "compiler/codegen/ExactFmod.h"
+
 #include "ir/OpcodeInfo.h"
 #include "runtime/abi/ScriptErrors.h"
 
@@ -229,9 +231,10 @@ llvm::Value *FunctionEmitter::emitMath(const ir::Instr &in) {
   case MathFn::Atand: return call(AbiFn::img_math_atand, {x});
   case MathFn::Deg2Rad: return call(AbiFn::img_math_deg2rad, {x});
   case MathFn::Rad2Deg: return call(AbiFn::img_math_rad2deg, {x});
-  case MathFn::Round: return call(AbiFn::img_math_round, {x});
+  // C round (half away from zero) is llvm.round's definition: exact.
+  case MathFn::Round: return unaryIntrinsic(llvm::Intrinsic::round, x);
   case MathFn::Atan2: return call(AbiFn::img_math_atan2, {x, y});
-  case MathFn::Mod: return call(AbiFn::img_math_mod, {x, y});
+  case MathFn::Mod: return emitExactFmod(b_, x, y, s_.abi().get(AbiFn::img_math_mod));
   case MathFn::Pow: return call(AbiFn::img_math_pow, {x, y});
   // fmax/fmin of the C library, not llvm.maxnum: on x86 the two differ in the
   // sign of a zero result when the operands are -0 and +0.
@@ -315,7 +318,7 @@ bool FunctionEmitter::emitInstr(const ir::Instr &in, std::string &error) {
     break;
   case Opcode::Mod:
     if (checked_) check(b_.CreateFCmpOEQ(reg(in.ops[1]), num(0)), IMG_ERR_MODULO_BY_ZERO, in.loc);
-    result = call(AbiFn::img_math_mod, {reg(in.ops[0]), reg(in.ops[1])});
+    result = emitExactFmod(b_, reg(in.ops[0]), reg(in.ops[1]), s_.abi().get(AbiFn::img_math_mod));
     break;
   case Opcode::Pow: result = call(AbiFn::img_math_pow, {reg(in.ops[0]), reg(in.ops[1])}); break;
   case Opcode::Lt: result = boolToNum(b_.CreateFCmpOLT(reg(in.ops[0]), reg(in.ops[1]))); break;
