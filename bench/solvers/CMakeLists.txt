@@ -9,3 +9,8 @@ add_executable(solvers_bench SolverBench.cpp
   ${CMAKE_SOURCE_DIR}/runtime/shapes/SorShape.cpp
   ${CMAKE_SOURCE_DIR}/runtime/shapes/Shape.cpp)
 target_link_libraries(solvers_bench PRIVATE imagin_math)
+
+# The issue's scene-level measure of `sturm on`: whole renders of small curved
+# scenes with sturm off and on (the tracer, so it links the renderer).
+add_executable(curved_scene_bench CurvedSceneBench.cpp)
+target_link_libraries(curved_scene_bench PRIVATE imagin_render)

@@ -46,6 +46,19 @@ int quadraticInInterval(double a, double b, double c, double t0, double t1, doub
 }
 
 int cubicInInterval(const double *c, double t0, double t1, double *roots, bool &trusted) {
+  // The Bernstein signs settle most calls in a few dozen flops, before the
+  // square root and the evaluations at the critical points: no root, or
+  // exactly one (refined on the whole interval, where it is the only sign
+  // change).
+  const BernsteinSigns<3> b = bernsteinSigns<3>(c, t0, t1);
+  if (b.variations == 0) return 0;
+  if (b.variations == 1) {
+    bool converged = true;
+    const double floorWidth = kEps * std::max(std::fabs(t0), std::fabs(t1));
+    roots[0] = monotoneRoot<3>(c, t0, t1, b.first, b.last, b.first > 0 ? 1 : -1, floorWidth, converged);
+    if (!converged) trusted = false;
+    return 1;
+  }
   // Critical points: p'(t) = 3 c3 t^2 + 2 c2 t + c1 = A t^2 + 2 B t + C, whose
   // quarter discriminant B^2 - A C is Kahan's with (a, b, c) = (A, 2B, C) / 4.
   const double A = 3 * c[3], B = c[2], C = c[1];

@@ -99,30 +99,19 @@ inline void quadraticPair(double A, double B, double C, double disc, double &e0,
   if (e0 > e1) std::swap(e0, e1);
 }
 
-// Whether p(x + h), after Halley's step h from x, is certainly within p's
-// rounding bound at x, so that the confirming evaluation can be skipped.
-// Halley's step zeroes the Taylor expansion of p up to its second-order
-// term but for -h^3 f''^2 / (4 f'); with the third- and fourth-order terms
-// the residual is h^3 (p3 / 6 - f''^2 / (4 f')) + p4 h^4 / 24 plus terms of
-// order h^4 f''^3 / f'^2 (p3, p4 the third and fourth derivatives; a
-// polynomial of degree <= 4 has no higher ones). The test asks 8 times that
-// estimate, each part in absolute value (the f''^2 part doubled for the
-// neglected terms), to stay under the bound: no division, and it only fires
-// once h is far below the root's scale.
-template <int N> inline bool halleyLandsOnZero(const double *c, double x, double h, const Value &v) {
-  static_assert(N == 3 || N == 4, "Halley's shortcut is written for cubics and quartics");
+// Whether p(x + h) is within p's rounding bound at x, so that the evaluation
+// confirming a step h can be skipped. A polynomial of degree <= 4 equals its
+// Taylor expansion at x, p(x + h) = f + h (f' + h (f''/2 + h (f'''/6 + h f''''/24))),
+// whose terms after a converging step are all small, so this sum is exact to
+// a few rounding units of |f| + |h f'|; accepted when that, on top of |sum|,
+// stays within the bound (then |p(x + h)| is within twice the bound, as after
+// a confirming evaluation that found p zero in this precision).
+template <int N> inline bool stepLandsOnZero(const double *c, double x, double h, const Value &v) {
+  static_assert(N == 3 || N == 4, "written for cubics and quartics");
   const double third = N == 3 ? 6 * c[3] : 24 * c[4] * x + 6 * c[3];
-  const double fourth = N == 3 ? 0 : 24 * c[4];
-  const double ah = std::fabs(h), af = std::fabs(v.first), h3 = ah * ah * ah;
-  // Only where the expansion is dominated by its linear term (|h f''| far
-  // below |f'|; near a critical point it is not, and the estimate means
-  // nothing): there Halley's residual is exactly -f''^2 h^3 (1 - rho) / (4 f')
-  // with |rho| <= 2^-10 plus the higher derivatives' terms.
-  if (!(ah * std::fabs(v.second) <= 0x1p-10 * af)) return false;
-  // (the estimate) * |f'|
-  const double scaled = h3 * (std::fabs(third) * af * (1.0 / 6) + 0.5 * v.second * v.second) +
-                        std::fabs(fourth) * h3 * ah * af * (1.0 / 24);
-  return 8 * scaled <= v.bound * af;
+  const double fourthOver24 = N == 3 ? 0 : c[4];
+  const double sum = v.value + h * (v.first + h * (0.5 * v.second + h * (third * (1.0 / 6) + h * fourthOver24)));
+  return std::fabs(sum) + 4 * kEps * (std::fabs(v.value) + std::fabs(h * v.first)) <= v.bound;
 }
 
 // C(k, i) / C(n, i) for n <= 4: the weights that turn the scaled power
@@ -143,13 +132,21 @@ struct BernsteinWeights {
 };
 inline constexpr BernsteinWeights kBernsteinWeights{};
 
-// True when p (degree N) certainly has no root in [t0, t1]: its Bernstein
-// coefficients there all have one sign, each beyond a bound on its rounding
-// error (the same test and the same generous bound, 8 (n + 2) eps times the
-// sum of the magnitudes, as IntervalRoots.h's certainlyNoRootInInterval,
-// written out for one degree so that it costs a dozen or two flops: the
-// shapes solve from t0 = 0, where there is no Taylor shift to do).
-template <int N> inline bool bernsteinExcludes(const double *c, double t0, double t1) {
+// The Bernstein coefficients of p (degree N) on [t0, t1] and how many times
+// their signs change, or -1 when one of them is within a bound on its
+// rounding error (8 (n + 2) eps times the sum of its terms' magnitudes, the
+// same test as IntervalRoots.h's certainlyNoRootInInterval, written out for
+// one degree: a dozen or two flops; the shapes solve from t0 = 0, where there
+// is no Taylor shift to do). By Descartes' rule of signs for the Bernstein
+// basis the number of roots in (t0, t1) is the count minus an even number:
+// 0 proves there is none, 1 that there is exactly one, with b_0 = p(t0) and
+// b_N = p(t1) of opposite signs.
+template <int N> struct BernsteinSigns {
+  int variations;
+  double first, last;   // b_0 and b_N (p at t0 and t1, to rounding)
+};
+
+template <int N> inline BernsteinSigns<N> bernsteinSigns(const double *c, double t0, double t1) {
   double a[N + 1], m[N + 1];
 #pragma GCC unroll 8
   for (int i = 0; i <= N; ++i) {
@@ -175,19 +172,29 @@ template <int N> inline bool bernsteinExcludes(const double *c, double t0, doubl
     power *= h;
   }
   const double unit = kEps * 8 * (N + 2);
-  const bool positive = a[0] > 0;
-  if (!(std::fabs(a[0]) > unit * m[0])) return false;
+  BernsteinSigns<N> out{-1, a[0], 0};
+  if (!(std::fabs(a[0]) > unit * m[0])) return out;
+  bool positive = a[0] > 0;
+  int variations = 0;
+  double b = a[0];
 #pragma GCC unroll 8
   for (int k = 1; k <= N; ++k) {
-    double b = a[0], mb = m[0];
+    double mb = m[0];
+    b = a[0];
 #pragma GCC unroll 8
     for (int i = 1; i <= k; ++i) {
       b += kBernsteinWeights.w[N][k][i] * a[i];
       mb += kBernsteinWeights.w[N][k][i] * m[i];
     }
-    if (!(std::fabs(b) > unit * mb) || (b > 0) != positive) return false;
+    if (!(std::fabs(b) > unit * mb)) return out;
+    if ((b > 0) != positive) {
+      ++variations;
+      positive = !positive;
+    }
   }
-  return true;
+  out.variations = variations;
+  out.last = b;
+  return out;
 }
 
 // The root of p (degree N) in [lo, hi], where p is monotonic and changes
@@ -208,12 +215,16 @@ inline double monotoneRoot(const double *c, double lo, double hi, double fLo, do
     const double width = hi - lo;
     const double magnitude = std::fabs(lo) > std::fabs(hi) ? std::fabs(lo) : std::fabs(hi);
     if (width <= 2 * kEps * magnitude || width <= floorWidth) return lo + 0.5 * width;
-    // Halley's step 2 f f' / (2 f'^2 - f f'').
-    const double denominator = 2 * v.first * v.first - v.value * v.second;
-    double next = denominator != 0 ? x - 2 * v.value * v.first / denominator : lo + 0.5 * width;
+    // Householder's third-order step (quartic convergence; p''' is one
+    // multiply-add for these degrees): h = -f (6 f'^2 - 3 f f'') /
+    // (6 f'^3 - 6 f f' f'' + f^2 f''').
+    const double f = v.value, f1 = v.first, f2 = v.second;
+    const double f3 = N == 3 ? 6 * c[3] : 24 * c[4] * x + 6 * c[3];
+    const double denominator = 6 * f1 * f1 * f1 - 6 * f * f1 * f2 + f * f * f3;
+    double next = denominator != 0 ? x - f * (6 * f1 * f1 - 3 * f * f2) / denominator : lo + 0.5 * width;
     if (!(next > lo && next < hi)) {
       next = lo + 0.5 * width;
-    } else if (halleyLandsOnZero<N>(c, x, next - x, v)) {
+    } else if (stepLandsOnZero<N>(c, x, next - x, v)) {
       return next;
     }
     if (std::fabs(next - x) <= 2 * kEps * std::fabs(x)) return next;

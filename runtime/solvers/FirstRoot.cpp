@@ -50,7 +50,7 @@ template <int N> struct FirstRootWalk {
 
 // Where a quartic's walk turns: the root c* of p' in [lo, hi] (p' monotonic
 // there, changing sign; dLo = p'(lo) of sign sLo), found only as precisely as
-// the walk needs. Halley's iteration on p' as monotoneRoot, with p evaluated
+// the walk needs. The iteration on p' as monotoneRoot, with p evaluated
 // at each iterate x too (independent work, in parallel): x is good enough as
 // soon as the sign of p is the same on the whole current bracket, which
 // holds c*: |p(x) - p(c*)| <= |x - c*| |p'(x)| (p' is monotonic and zero at
@@ -74,8 +74,10 @@ int criticalSplit(const double *c, const double *d, double lo, double hi, double
     const double width = hi - lo;
     const double magnitude = std::max(std::fabs(lo), std::fabs(hi));
     if (width <= 2 * kEps * magnitude || width <= floorWidth) return signBeyond(p, kCriticalUnits);
-    const double denominator = 2 * v.first * v.first - v.value * v.second;
-    double next = denominator != 0 ? x - 2 * v.value * v.first / denominator : lo + 0.5 * width;
+    // Householder's third-order step on p' (as monotoneRoot).
+    const double f = v.value, f1 = v.first, f2 = v.second, f3 = 6 * d[3];
+    const double denominator = 6 * f1 * f1 * f1 - 6 * f * f1 * f2 + f * f * f3;
+    double next = denominator != 0 ? x - f * (6 * f1 * f1 - 3 * f * f2) / denominator : lo + 0.5 * width;
     if (!(next > lo && next < hi)) next = lo + 0.5 * width;
     if (std::fabs(next - x) <= 2 * kEps * std::fabs(x)) return signBeyond(p, kCriticalUnits);
     x = next;
@@ -92,6 +94,24 @@ template <int N> bool startWalk(FirstRootWalk<N> &walk, const double *c, double 
   walk.leftSign = signBeyond(v, 1);
   if (walk.leftSign == 0) walk.trusted = false;   // a root at t0
   return walk.leftSign != 0;
+}
+
+// No root or exactly one in [t0, t1] by the Bernstein signs
+// (FastKernels.h): then `count` is the answer (the one root refined on the
+// whole interval, where it is the only sign change) and true is returned.
+template <int N> bool settledByBernstein(const double *c, double t0, double t1, double *root, bool &trusted, int &count) {
+  const BernsteinSigns<N> b = bernsteinSigns<N>(c, t0, t1);
+  if (b.variations == 0) {
+    count = 0;
+    return true;
+  }
+  if (b.variations != 1) return false;
+  bool converged = true;
+  const double floorWidth = kEps * std::max(std::fabs(t0), std::fabs(t1));
+  *root = monotoneRoot<N>(c, t0, t1, b.first, b.last, b.first > 0 ? 1 : -1, floorWidth, converged);
+  trusted = converged;
+  count = converged ? 1 : 0;
+  return true;
 }
 
 int finish(const FirstRootWalk<3> &w, double *root, bool &trusted) {
@@ -137,9 +157,11 @@ int quadraticFirst(double a, double b, double c, double t0, double t1, double *r
 }
 
 int cubicFirst(const double *c, double t0, double t1, double *root, bool &trusted) {
-  // A bound crossed without meeting the surface (a third of the surface of
-  // revolution's segment boxes): proven in a dozen flops.
-  if (bernsteinExcludes<3>(c, t0, t1)) return 0;
+  // The Bernstein signs settle most calls in a dozen flops: none (a bound
+  // crossed without meeting the surface, a third of the surface of
+  // revolution's segment boxes) or exactly one root, refined at once.
+  int settled = 0;
+  if (settledByBernstein<3>(c, t0, t1, root, trusted, settled)) return settled;
   FirstRootWalk<3> walk;
   if (!startWalk(walk, c, t0, t1)) return finish(walk, root, trusted);
   // Critical points: the roots of p' = A t^2 + 2 B t + C.
@@ -161,8 +183,10 @@ int cubicFirst(const double *c, double t0, double t1, double *root, bool &truste
 }
 
 int quarticFirst(const double *c, double t0, double t1, double *root, bool &trusted) {
-  // Most bound crossings of a thin torus hold no root: proven in two dozen flops.
-  if (bernsteinExcludes<4>(c, t0, t1)) return 0;
+  // Most bound crossings of a thin torus hold no root, or one: settled by
+  // the Bernstein signs in two dozen flops.
+  int settled = 0;
+  if (settledByBernstein<4>(c, t0, t1, root, trusted, settled)) return settled;
   FirstRootWalk<4> walk;
   auto done = [&] {
     trusted = walk.trusted;

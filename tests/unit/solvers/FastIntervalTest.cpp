@@ -3,6 +3,8 @@
 // verdict is "trusted" for nearly every well-separated case.
 #include "runtime/solvers/FastInterval.h"
 
+#include "runtime/solvers/FastKernels.h"
+
 #include "runtime/solvers/IntervalRoots.h"
 
 #include "PolynomialTestSupport.h"
@@ -76,6 +78,40 @@ TEST(FastInterval, DeclinesTangentsAndRootsAtTheEnds) {
   trusted = true;
   EXPECT_EQ(solveFastInInterval(bad, 2, 0, 1, r, &trusted), 0);
   EXPECT_FALSE(trusted);
+}
+
+TEST(FastInterval, BernsteinSignsCountRootsUpToAnEvenNumber) {
+  // (t - 0.4)(t^2 + 1): one root in [0, 1], none in [0.6, 3].
+  TestPolynomial one = polynomialFromRoots({0.4}, {{0, 1}});
+  EXPECT_EQ(fast::bernsteinSigns<3>(one.coeffs.data(), 0, 1).variations, 1);
+  EXPECT_EQ(fast::bernsteinSigns<3>(one.coeffs.data(), 0.6, 3).variations, 0);
+  // b_0 and b_N are p at the ends.
+  const auto ends = fast::bernsteinSigns<3>(one.coeffs.data(), -1, 2);
+  EXPECT_NEAR(ends.first, -1.4 * 2, 1e-14);
+  EXPECT_NEAR(ends.last, 1.6 * 5, 1e-14);
+  // Two roots inside: an even number of changes (never 0 or 1).
+  TestPolynomial two = polynomialFromRoots({0.3, 0.7, -5}, {});
+  EXPECT_EQ(fast::bernsteinSigns<3>(two.coeffs.data(), 0, 1).variations, 2);
+  // Quartic: (t - 1)(t - 2)(t - 3)(t - 4) on [0, 2.5] holds two, on [3.5, 5] one.
+  TestPolynomial four = polynomialFromRoots({1, 2, 3, 4}, {});
+  const int v = fast::bernsteinSigns<4>(four.coeffs.data(), 0, 2.5).variations;
+  EXPECT_TRUE(v == 2 || v == 4) << v;
+  EXPECT_EQ(fast::bernsteinSigns<4>(four.coeffs.data(), 3.5, 5).variations, 1);
+  // A root exactly at the start: b_0 is zero, nothing can be said.
+  TestPolynomial atStart = polynomialFromRoots({0, 2, 5}, {});
+  EXPECT_EQ(fast::bernsteinSigns<3>(atStart.coeffs.data(), 0, 1).variations, -1);
+}
+
+// A single root in an interval where p is not monotonic (a wiggle beside it):
+// the Bernstein shortcut refines it on the whole interval.
+TEST(FastInterval, SingleRootBesideAWiggle) {
+  // (t - 0.9)((t - 0.3)^2 + 0.01): p turns twice near 0.3 without crossing.
+  TestPolynomial p = polynomialFromRoots({0.9}, {{0.3, 0.1}});
+  double r[3];
+  bool trusted = false;
+  ASSERT_EQ(solveFast(p, 0, 1, r, &trusted), 1);
+  EXPECT_TRUE(trusted);
+  EXPECT_NEAR(r[0], 0.9, 1e-14);
 }
 
 struct Case {
