@@ -3,7 +3,7 @@
 // order of their BVH's leaves, instead of a heap object, a tree node and a
 // pointer per sphere. The tree is the binary SAH tree of CompactBvh collapsed
 // into a wide one (float SIMD slab tests, conservative: see WideBvh.h): 8-wide
-// traversed with AVX2 where the CPU has AVX2 and FMA (SphereSetAvx2.cpp),
+// traversed with AVX2 where the CPU has it (SphereSetAvx2.cpp),
 // 4-wide with SSE2 (the x86-64 baseline) otherwise; the choice is made once, at
 // build(). The binary tree is dropped once collapsed. The intersection is the
 // arithmetic of SphereShape operation for operation, so a sphere found here

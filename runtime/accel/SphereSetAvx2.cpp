@@ -10,7 +10,11 @@
 // entries beyond the nearest hit dropped; the any-hit walk stops at the first.
 // The float slab test is the SSE one on eight lanes, with the same per-ray
 // constants (WideRay), so it is as conservative; rays whose constants do not
-// fit in floats take the double test.
+// fit in floats take the double test. The target is AVX2 without FMA, and the
+// project compiles with -ffp-contract=off: the sphere test inlined here does
+// the very roundings of the baseline one, so t is the same bit for bit. (A
+// four-lane double version of the sphere test's rejection was tried: slower,
+// leaves hold about three spheres and most pass the box test for a reason.)
 #include "runtime/accel/SphereSetAvx2.h"
 
 #include "runtime/accel/WideBvhTraversal.h"
@@ -18,7 +22,7 @@
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #define IMAGIN_HAS_AVX2_PATH 1
-#define IMAGIN_AVX2 __attribute__((target("avx2,fma")))
+#define IMAGIN_AVX2 __attribute__((target("avx2")))
 #endif
 
 namespace imagin::avx2 {
@@ -159,7 +163,7 @@ IMAGIN_AVX2 void anyWalk(const WideBvh8 &bvh, const WideRay &r, double tMin, dou
 } // namespace
 
 bool available() {
-  static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  static const bool yes = __builtin_cpu_supports("avx2");
   return yes;
 }
 

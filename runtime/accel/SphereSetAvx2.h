@@ -1,7 +1,7 @@
 // The sphere set's 8-wide traversal with AVX2 (SphereSetAvx2.cpp): compiled
-// for AVX2 and FMA function by function (target attributes), so the rest of
-// the product stays baseline x86-64 and runs this only where available() says
-// the CPU has both. No intrinsics here: any file may include it.
+// for AVX2 function by function (target attributes), so the rest of the
+// product stays baseline x86-64 and runs this only where available() says the
+// CPU has AVX2. No intrinsics here: any file may include it.
 #pragma once
 
 #include "runtime/accel/SphereSet.h"

@@ -241,7 +241,9 @@ TEST(WideBvh, FloatSlabTestIsConservative) {
     }
   }
   EXPECT_GT(accepted, checked / 4);   // the cases do reach the boxes
-  if (avx2::available()) EXPECT_GT(avx2Checked, accepted / 2);
+  if (avx2::available()) {
+    EXPECT_GT(avx2Checked, accepted / 2);
+  }
 }
 
 TEST(WideBvh, RaysBeyondTheFloatRangeTakeTheDoubleTest) {
