@@ -1,6 +1,8 @@
 // Dual-number emission of user functions (ForwardDiff.h).
 #include "compiler/codegen/ForwardDiff.h"
 
+#include "compiler/codegen/ExactFmod.h"
+
 #include "ir/OpcodeInfo.h"
 
 #include <llvm/IR/BasicBlock.h>
@@ -109,7 +111,7 @@ Dual GradientEmitter::math(const ir::Instr &in) {
                  b_.CreateSelect(b_.CreateFCmpOLT(x.v, num(0)), num(-1), one), x);
   case MathFn::Floor: return constant(intrinsic(llvm::Intrinsic::floor, x.v));
   case MathFn::Ceil: return constant(intrinsic(llvm::Intrinsic::ceil, x.v));
-  case MathFn::Round: return constant(call(AbiFn::img_math_round, {x.v}));
+  case MathFn::Round: return constant(intrinsic(llvm::Intrinsic::round, x.v));
   case MathFn::Sin: return chain(call(AbiFn::libm_sin, {x.v}), call(AbiFn::libm_cos, {x.v}), x);
   case MathFn::Cos: return chain(call(AbiFn::libm_cos, {x.v}), b_.CreateFNeg(call(AbiFn::libm_sin, {x.v})), x);
   case MathFn::Tan: {
@@ -172,7 +174,8 @@ Dual GradientEmitter::math(const ir::Instr &in) {
 // fmod(a, b) = a - trunc(a / b) b: d = da - trunc(a / b) db.
 Dual GradientEmitter::modulo(const Dual &a, const Dual &c) {
   llvm::Value *k = intrinsic(llvm::Intrinsic::trunc, b_.CreateFDiv(a.v, c.v));
-  return chain2(call(AbiFn::img_math_mod, {a.v, c.v}), num(1), a, b_.CreateFNeg(k), c);
+  llvm::Value *value = emitExactFmod(b_, a.v, c.v, s_.abi().get(AbiFn::img_math_mod));
+  return chain2(value, num(1), a, b_.CreateFNeg(k), c);
 }
 
 // a^b: d = b a^(b-1) da + a^b ln(a) db (the second term only where a > 0,

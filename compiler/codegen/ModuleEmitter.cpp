@@ -196,12 +196,11 @@ std::unique_ptr<llvm::Module> emitModule(llvm::LLVMContext &context, const ir::M
   const std::vector<uint32_t> frameSites = ir::findFrameSlice(ir).sites;
   llvm::GlobalVariable *descriptor = d.define({d.u32(IMG_COMPILED_SCENE_VERSION), d.u32(flags), state.string(plan.sceneName), sceneData,
             d.u64(sceneSize), d.u64(plan.staticSeed), script ? static_cast<llvm::Constant *>(script) : d.null(),
-            shaders, d.u32(globalNames.size()), d.stringArray(globalNames, "global.names"),
+            shaders, tracer, d.u32(globalNames.size()), d.stringArray(globalNames, "global.names"),
             d.u32(ir.files.size()), d.stringArray(ir.files, "files"), d.u32(ir.locations.size()),
             d.locations(), d.u32(plan.searchPath.size()), d.stringArray(plan.searchPath, "search.path"),
             frameScript ? static_cast<llvm::Constant *>(frameScript) : d.null(),
-            d.u32(frameScript ? frameSites.size() : 0), frameScript ? d.u32Array(frameSites, "frame.sites") : d.null(),
-            tracer});
+            d.u32(frameScript ? frameSites.size() : 0), frameScript ? d.u32Array(frameSites, "frame.sites") : d.null()});
 
   if (plan.defineMain) defineMain(*module, descriptor);
 

@@ -43,6 +43,11 @@ typedef struct ImgCompiledScene {
   // returns 0, or non-zero after an error was reported through the context.
   int (*script)(ImgContext *ctx);
   const ShaderTable *shaders;
+  // The tracer variant the scene needs (img_tracer_none, img_tracer_fog, …),
+  // chosen by the compiler for a static scene; img_tracer_dispatch (chosen per
+  // frame) for a scene that reads clock or draws random numbers. The module
+  // names no other, so an executable links only this one.
+  const ImgTracerVariant *tracer;
   // Names of the module's globals by GlobalId (array messages).
   uint32_t global_count;
   const char *const *global_names;
@@ -61,11 +66,6 @@ typedef struct ImgCompiledScene {
   int (*frame_script)(ImgContext *ctx);
   uint32_t frame_site_count;
   const uint32_t *frame_site_locs;
-  // The tracer variant the scene needs (img_tracer_none, img_tracer_fog, …),
-  // chosen by the compiler for a static scene; img_tracer_dispatch (chosen per
-  // frame) for a scene that reads clock or draws random numbers. The module
-  // names no other, so an executable links only this one.
-  const ImgTracerVariant *tracer;
 } ImgCompiledScene;
 
 // The static scene was built with rnd/irnd: it is valid only for `static_seed`;
