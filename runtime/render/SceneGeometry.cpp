@@ -47,6 +47,7 @@ public:
   bool inside(Vec3 p) const override {
     return leaf_->shape->inside(leaf_->identity ? p : leaf_->worldFromObject.backward.point(p));
   }
+  const Leaf *leaf() const { return leaf_; }
 
 private:
   const Leaf *leaf_;
@@ -313,6 +314,11 @@ void SceneGeometry::buildObjects(size_t count, ObjectAt objectAt, bool keepRange
   if (compactSpheres_->finish()) bounded_.push_back(compactSpheres_);
   spheresOnly_ = bounded_.size() == 1 && bounded_[0] == compactSpheres_;
   unboundedOpaque_ = std::all_of(unbounded_.begin(), unbounded_.end(), [](const GeoNode *n) { return n->opaque; });
+  unboundedLeaf_.clear();
+  for (const GeoNode *n : unbounded_) {
+    const auto *leafNode = dynamic_cast<const LeafNode *>(n);
+    unboundedLeaf_.push_back(leafNode ? leafNode->leaf() : nullptr);
+  }
   std::vector<Bounds3> boxes;
   boxes.reserve(bounded_.size());
   for (const GeoNode *n : bounded_) boxes.push_back(n->bounds);
@@ -360,8 +366,16 @@ bool SceneGeometry::nearest(const Ray &ray, double tMin, double tMax, SceneHit &
 
 bool SceneGeometry::nearestHere(const Ray &ray, double tMin, double tMax, SceneHit &hit) const {
   bool found = false;
-  for (const GeoNode *n : unbounded_) {
-    if (n->intersect(ray, tMin, tMax, hit)) {
+  for (size_t i = 0; i < unbounded_.size(); ++i) {
+    if (const Leaf *leaf = unboundedLeaf_[i]) {
+      // LeafNode::intersect without its virtual call.
+      Hit h;
+      if (leaf->shape->intersect(leaf->toObject(ray), tMin, tMax, h)) {
+        hit = {h.t, leaf, h, false};
+        tMax = hit.t;
+        found = true;
+      }
+    } else if (unbounded_[i]->intersect(ray, tMin, tMax, hit)) {
       tMax = hit.t;
       found = true;
     }

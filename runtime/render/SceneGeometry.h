@@ -177,6 +177,9 @@ private:
   // shadow ray's transmittance is 0 or 1 whatever the order of the tests.
   bool spheresOnly_ = false;
   bool unboundedOpaque_ = true;
+  // By unbounded_ index: its Leaf where the node is a plain leaf (a plane),
+  // whose shape nearestHere() asks directly, as the leaf's node would.
+  std::vector<const Leaf *> unboundedLeaf_;
   std::vector<LeafRange> objectLeaves_;   // by object built from
   const SceneGeometry *fixed_ = nullptr;  // an animation's unmoving objects (buildFrame)
 };
