@@ -11,7 +11,8 @@
 // per second of thread CPU time per thread (the machine is shared: wall time
 // would measure the load).
 //
-// Embree runs twice: built-in sphere points (RTC_GEOMETRY_TYPE_SPHERE_POINT,
+// The sphere set also runs alone (no floor), with the traversal this CPU gets
+// and with the SSE2 one. Embree runs twice: built-in sphere points (RTC_GEOMETRY_TYPE_SPHERE_POINT,
 // float) and user-geometry spheres (the runtime's double-precision test in a
 // callback); the floor is two triangles. The best of `--repeat` runs is kept.
 //
@@ -280,23 +281,32 @@ int main(int argc, char **argv) {
   }
 
   // The sphere set alone (no floor, no SceneGeometry around it): what the
-  // wide BVH and the sphere test cost by themselves.
-  SphereSet set;
-  for (size_t i = 0; i < nSpheres; ++i)
-    set.add({spheres.data[4 * i], spheres.data[4 * i + 1], spheres.data[4 * i + 2]}, spheres.data[4 * i + 3],
-            uint32_t(i));
-  set.build();
-  double setPrimary = 1e300, setShadow = 1e300;
-  for (int k = 0; k < repeat; ++k) {
-    setPrimary = std::min(setPrimary, parallelFor(primary.size(), threads, [&](size_t i) {
-      uint32_t id;
-      double t;
-      tRuntime[i] = set.nearest(primary[i], 0, INFINITY, id, t) ? t : tRuntime[i];
-    }));
-    setShadow = std::min(setShadow, parallelFor(shadow.size(), threads, [&](size_t i) {
-      litRuntime[i] = litRuntime[i] & !set.any(shadow[i], 0, INFINITY);
-    }));
-  }
+  // wide BVH and the sphere test cost by themselves, with the traversal the
+  // CPU gets (AVX2 8-wide where it has AVX2) and with the SSE2 4-wide one.
+  auto setRates = [&](SphereSet::Traversal traversal, double &setPrimary, double &setShadow) {
+    SphereSet set;
+    for (size_t i = 0; i < nSpheres; ++i)
+      set.add({spheres.data[4 * i], spheres.data[4 * i + 1], spheres.data[4 * i + 2]}, spheres.data[4 * i + 3],
+              uint32_t(i));
+    set.build(traversal);
+    setPrimary = setShadow = 1e300;
+    std::vector<double> tSet(primary.size());
+    std::vector<uint8_t> litSet(shadow.size());
+    for (int k = 0; k < repeat; ++k) {
+      setPrimary = std::min(setPrimary, parallelFor(primary.size(), threads, [&](size_t i) {
+        uint32_t id;
+        double t;
+        tSet[i] = set.nearest(primary[i], 0, INFINITY, id, t) ? t : INFINITY;
+      }));
+      setShadow = std::min(setShadow, parallelFor(shadow.size(), threads, [&](size_t i) {
+        litSet[i] = !set.any(shadow[i], 0, INFINITY);
+      }));
+    }
+    return set.usesAvx2();
+  };
+  double setPrimary, setShadow, ssePrimary, sseShadow;
+  const bool avx2 = setRates(SphereSet::Traversal::Auto, setPrimary, setShadow);
+  setRates(SphereSet::Traversal::Sse2, ssePrimary, sseShadow);
 
   RTCDevice device = rtcNewDevice(("threads=" + std::to_string(threads)).c_str());
   std::printf("embree_probe: %zu spheres + floor, %dx%d primary rays (%zu), %zu shadow rays, %d threads, best of %d\n",
@@ -305,8 +315,10 @@ int main(int argc, char **argv) {
               "agree_sh");
   std::printf("%-26s %10.3f %14.2f %14.2f %10s %10s\n", "runtime (SceneGeometry)", runtimeBuild,
               primary.size() / bestPrimary * 1e-6, shadow.size() / bestShadow * 1e-6, "-", "-");
-  std::printf("%-26s %10s %14.2f %14.2f %10s %10s\n", "  spheres alone (SphereSet)", "", primary.size() / setPrimary * 1e-6,
-              shadow.size() / setShadow * 1e-6, "-", "-");
+  std::printf("%-26s %10s %14.2f %14.2f %10s %10s\n", avx2 ? "  SphereSet alone, AVX2" : "  SphereSet alone, SSE2", "",
+              primary.size() / setPrimary * 1e-6, shadow.size() / setShadow * 1e-6, "-", "-");
+  std::printf("%-26s %10s %14.2f %14.2f %10s %10s\n", "  SphereSet alone, SSE2", "", primary.size() / ssePrimary * 1e-6,
+              shadow.size() / sseShadow * 1e-6, "-", "-");
   double runtimePrimary = primary.size() / bestPrimary * 1e-6, runtimeShadow = shadow.size() / bestShadow * 1e-6;
   for (int variant = 0; variant < 2; ++variant) {
     bool user = variant == 1;
