@@ -4,7 +4,8 @@
 # Vector math, transforms, sampling, polynomial solvers.
 # Polynomial root finders (curved primitives) and Perlin noise are foundations too.
 file(GLOB MATH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/math/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/solvers/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/noise/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/solvers/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/noise/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/platform/*.cpp)
 add_library(imagin_math STATIC ${MATH_SOURCES})
 
 # The scene builder and the C interface of compiled scene code.

@@ -5,6 +5,7 @@
 #include "compiler/driver/DriverOptions.h"
 #include "compiler/driver/Pipeline.h"
 #include "compiler/driver/WatchMode.h"
+#include "runtime/platform/HugePages.h"
 #include "runtime/video/VideoCommands.h"
 
 #include <iostream>
@@ -18,6 +19,7 @@
 using namespace imagin;
 
 int main(int argc, char **argv) {
+  preferHugePages();   // big scenes: one page fault per 2 MiB of heap, not per 4 KiB
   if (argc > 1 && isVideoCommand(argv[1]))
     return runVideoCommand(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr);
 
