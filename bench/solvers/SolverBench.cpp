@@ -183,11 +183,11 @@ template <class FA, class FB> Pair bestOf(FA &&fa, FB &&fb) {
   return p;
 }
 
-std::vector<Ray> benchRays(double spread, double height) {
+std::vector<Ray> benchRays(double spread, double height, int count = 4096) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<Ray> rays;
-  for (int i = 0; i < 4096; ++i) {
+  for (int i = 0; i < count; ++i) {
     Ray r{{u(rng) * 4, u(rng) * 4, u(rng) * 4}, {}};
     r.dir = normalize(Vec3{u(rng) * spread, u(rng) * spread, u(rng) * height} - r.origin);
     rays.push_back(r);
@@ -215,7 +215,7 @@ double nsPerTest(const Shape &shape, const std::vector<Ray> &rays, int reps) {
 void benchShape(const char *name, const Shape &off, const Shape &on, const std::vector<Ray> &rays, int reps) {
   Pair shape = bestOf([&] { return nsPerTest(off, rays, reps); }, [&] { return nsPerTest(on, rays, reps); });
 
-  std::vector<SolverCall> storage(rays.size() * 64);
+  std::vector<SolverCall> storage(rays.size() * 8);   // the shapes make 0.01-1.6 solves per ray
   SolverRecorder recorder{storage.data(), storage.size(), 0};
   setThreadSolverRecorder(&recorder);
   nsPerTest(off, rays, 1);
@@ -266,11 +266,16 @@ void benchShape(const char *name, const Shape &off, const Shape &on, const std::
 // Whole intersection tests of the shapes (torus, prism, surface of revolution).
 void benchShapes(int reps) {
   const std::vector<Ray> rays = benchRays(1.3, 0.4);
+  // Thin tori see 0.01-0.04 solves per ray: 16 times the rays (the same
+  // distribution, 16 times fewer passes) so that their solve figures rest on
+  // ~650-2300 calls rather than ~40-150.
+  const std::vector<Ray> manyRays = benchRays(1.3, 0.4, 16 * 4096);
   for (double ratio : {0.3, 0.01, 0.001}) {
     TorusShape off({0, 0, 0}, {0.2, 0.3, 1}, 1, ratio, false), on({0, 0, 0}, {0.2, 0.3, 1}, 1, ratio, true);
     char name[64];
     std::snprintf(name, sizeof name, "torus r/R=%g", ratio);
-    benchShape(name, off, on, rays, reps);
+    if (ratio < 0.1) benchShape(name, off, on, manyRays, std::max(1, reps / 16));
+    else benchShape(name, off, on, rays, reps);
   }
   std::vector<Curve2D> blob;
   const double pts[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};

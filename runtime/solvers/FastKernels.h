@@ -1,7 +1,8 @@
 // Building blocks of the fast path (FastInterval.cpp, FirstRoot.cpp): Horner
 // on a fixed degree with its rounding bound, signs beyond rounding, the
-// quarter discriminant of a quadratic, and Halley's iteration on a monotone
-// bracket. Internal to runtime/solvers/ (inline, no state).
+// discriminants of a quadratic, the Bernstein sign variations of a cubic or
+// quartic on an interval, and a third-order iteration on a bracket holding
+// one sign change. Internal to runtime/solvers/ (inline, no state).
 //
 // Every "is it zero" decision compares a value with the rounding-error bound
 // of its own computation: no absolute epsilon.
@@ -22,9 +23,9 @@ constexpr double kDiscriminantUnits = 64;
 // factor: the critical point is off by a few ulps, and near a flat extremum
 // that could hide a pair of roots only where p is within ~its bound of zero.
 constexpr double kCriticalUnits = 4;
-// Halley from the false-position point of a monotone bracket converges in 2
-// or 3 steps; a bisection step is taken whenever it leaves the bracket (the
-// cap is a safety net only).
+// Householder's step from a good start converges in 1 to 3 steps; a
+// bisection step is taken whenever it leaves the bracket (the cap is a
+// safety net only: running into it makes the answer untrusted).
 constexpr int kMaxSteps = 40;
 
 // p, p', p'' and Higham's running error bound of p (the bound exactly as
@@ -144,6 +145,9 @@ inline constexpr BernsteinWeights kBernsteinWeights{};
 template <int N> struct BernsteinSigns {
   int variations;
   double first, last;   // b_0 and b_N (p at t0 and t1, to rounding)
+  // Where the control polygon crosses zero at its last sign change: with one
+  // variation, a start for the iteration that uses the interior coefficients.
+  double crossing;
 };
 
 template <int N> inline BernsteinSigns<N> bernsteinSigns(const double *c, double t0, double t1) {
@@ -172,11 +176,11 @@ template <int N> inline BernsteinSigns<N> bernsteinSigns(const double *c, double
     power *= h;
   }
   const double unit = kEps * 8 * (N + 2);
-  BernsteinSigns<N> out{-1, a[0], 0};
+  BernsteinSigns<N> out{-1, a[0], 0, 0};
   if (!(std::fabs(a[0]) > unit * m[0])) return out;
   bool positive = a[0] > 0;
-  int variations = 0;
-  double b = a[0];
+  int variations = 0, change = 0;
+  double b = a[0], previous = a[0], before = 0, after = 0;
 #pragma GCC unroll 8
   for (int k = 1; k <= N; ++k) {
     double mb = m[0];
@@ -190,23 +194,33 @@ template <int N> inline BernsteinSigns<N> bernsteinSigns(const double *c, double
     if ((b > 0) != positive) {
       ++variations;
       positive = !positive;
+      change = k;
+      before = previous;
+      after = b;
     }
+    previous = b;
   }
   out.variations = variations;
   out.last = b;
+  // Control point k sits at t0 + h k / N; the polygon's edge from k - 1 to k
+  // crosses zero at the fraction before / (before - after) of it.
+  if (variations > 0) out.crossing = t0 + h * ((change - 1) + before / (before - after)) * (1.0 / N);
   return out;
 }
 
-// The root of p (degree N) in [lo, hi], where p is monotonic and changes
-// sign (p(lo) = fLo has sign sLo, p(hi) = fHi). Halley's iteration (cubic
-// convergence: from the false-position point, typically two steps and a
-// confirming evaluation), kept in the bracket by bisection. Stops when p is
-// zero within its rounding bound, the bracket is two ulps of the root (or
-// floorWidth) wide, or a step moves less than two ulps.
+// The root of p (degree N) in [lo, hi], where p changes sign exactly once
+// (monotonic there, or known by the Bernstein signs to hold one root; p(lo) =
+// fLo has sign sLo, p(hi) = fHi). From `start` when it lies inside (the
+// control polygon's crossing), else the false-position point, Householder's
+// third-order step (quartic convergence), kept in the bracket by bisection.
+// Stops when p is zero within its rounding bound, when the exact Taylor
+// check says the step lands there (stepLandsOnZero), when the bracket is two
+// ulps of the root (or floorWidth) wide, or when a step moves less than two
+// ulps. `converged` turns false only at the step cap.
 template <int N>
 inline double monotoneRoot(const double *c, double lo, double hi, double fLo, double fHi, int sLo,
-                           double floorWidth, bool &converged) {
-  double x = lo + (hi - lo) * (fLo / (fLo - fHi));
+                           double floorWidth, bool &converged, double start = NAN) {
+  double x = start > lo && start < hi ? start : lo + (hi - lo) * (fLo / (fLo - fHi));
   if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
   for (int step = 0; step < kMaxSteps; ++step) {
     const Value v = evaluate<N>(c, x);

@@ -35,15 +35,20 @@ template <int N> struct FirstRootWalk {
       trusted = false;
       return true;
     }
+    return reach(x, v.value, s);
+  }
+
+  // The same with p(x) = value of certain sign s already known.
+  bool reach(double x, double value, int s) {
     if (s != leftSign) {
       bool converged = true;
-      root = monotoneRoot<N>(c, left, x, leftValue, v.value, leftSign, floorWidth, converged);
+      root = monotoneRoot<N>(c, left, x, leftValue, value, leftSign, floorWidth, converged);
       trusted = converged;
       found = true;
       return true;
     }
     left = x;
-    leftValue = v.value;
+    leftValue = value;
     return false;
   }
 };
@@ -85,22 +90,38 @@ int criticalSplit(const double *c, const double *d, double lo, double hi, double
   return 0;   // no convergence: let the robust path decide
 }
 
-template <int N> bool startWalk(FirstRootWalk<N> &walk, const double *c, double t0, double t1) {
+// The walk from t0. When the Bernstein signs were all certain (b.variations
+// >= 0), b_0 = p(t0) already has a certain sign: no evaluation.
+template <int N>
+bool startWalk(FirstRootWalk<N> &walk, const double *c, double t0, double t1, const BernsteinSigns<N> &b) {
   walk.c = c;
   walk.floorWidth = kEps * std::max(std::fabs(t0), std::fabs(t1));
-  const Value v = evaluate<N>(c, t0);
   walk.left = t0;
+  if (b.variations >= 0) {
+    walk.leftValue = b.first;
+    walk.leftSign = b.first > 0 ? 1 : -1;
+    return true;
+  }
+  const Value v = evaluate<N>(c, t0);
   walk.leftValue = v.value;
   walk.leftSign = signBeyond(v, 1);
   if (walk.leftSign == 0) walk.trusted = false;   // a root at t0
   return walk.leftSign != 0;
 }
 
+// The walk's last piece, ending at t1 (b_N = p(t1) when its sign is certain).
+template <int N> void endWalk(FirstRootWalk<N> &walk, double t1, const BernsteinSigns<N> &b) {
+  if (b.variations >= 0) walk.reach(t1, b.last, b.last > 0 ? 1 : -1);
+  else walk.next(t1, true);
+}
+
 // No root or exactly one in [t0, t1] by the Bernstein signs
 // (FastKernels.h): then `count` is the answer (the one root refined on the
 // whole interval, where it is the only sign change) and true is returned.
-template <int N> bool settledByBernstein(const double *c, double t0, double t1, double *root, bool &trusted, int &count) {
-  const BernsteinSigns<N> b = bernsteinSigns<N>(c, t0, t1);
+template <int N>
+bool settledByBernstein(const double *c, double t0, double t1, double *root, bool &trusted, int &count,
+                        BernsteinSigns<N> &b) {
+  b = bernsteinSigns<N>(c, t0, t1);
   if (b.variations == 0) {
     count = 0;
     return true;
@@ -108,7 +129,8 @@ template <int N> bool settledByBernstein(const double *c, double t0, double t1, 
   if (b.variations != 1) return false;
   bool converged = true;
   const double floorWidth = kEps * std::max(std::fabs(t0), std::fabs(t1));
-  *root = monotoneRoot<N>(c, t0, t1, b.first, b.last, b.first > 0 ? 1 : -1, floorWidth, converged);
+  *root = monotoneRoot<N>(c, t0, t1, b.first, b.last, b.first > 0 ? 1 : -1, floorWidth, converged,
+                          b.crossing);
   trusted = converged;
   count = converged ? 1 : 0;
   return true;
@@ -161,9 +183,10 @@ int cubicFirst(const double *c, double t0, double t1, double *root, bool &truste
   // crossed without meeting the surface, a third of the surface of
   // revolution's segment boxes) or exactly one root, refined at once.
   int settled = 0;
-  if (settledByBernstein<3>(c, t0, t1, root, trusted, settled)) return settled;
+  BernsteinSigns<3> b;
+  if (settledByBernstein<3>(c, t0, t1, root, trusted, settled, b)) return settled;
   FirstRootWalk<3> walk;
-  if (!startWalk(walk, c, t0, t1)) return finish(walk, root, trusted);
+  if (!startWalk(walk, c, t0, t1, b)) return finish(walk, root, trusted);
   // Critical points: the roots of p' = A t^2 + 2 B t + C.
   const double A = 3 * c[3], B = c[2], C = c[1];
   bool ambiguous = false;
@@ -178,7 +201,7 @@ int cubicFirst(const double *c, double t0, double t1, double *root, bool &truste
     if (e0 > t0 && e0 < t1 && walk.next(e0, false)) return finish(walk, root, trusted);
     if (e1 > t0 && e1 < t1 && walk.next(e1, false)) return finish(walk, root, trusted);
   }
-  walk.next(t1, true);
+  endWalk(walk, t1, b);
   return finish(walk, root, trusted);
 }
 
@@ -186,7 +209,8 @@ int quarticFirst(const double *c, double t0, double t1, double *root, bool &trus
   // Most bound crossings of a thin torus hold no root, or one: settled by
   // the Bernstein signs in two dozen flops.
   int settled = 0;
-  if (settledByBernstein<4>(c, t0, t1, root, trusted, settled)) return settled;
+  BernsteinSigns<4> b;
+  if (settledByBernstein<4>(c, t0, t1, root, trusted, settled, b)) return settled;
   FirstRootWalk<4> walk;
   auto done = [&] {
     trusted = walk.trusted;
@@ -194,7 +218,7 @@ int quarticFirst(const double *c, double t0, double t1, double *root, bool &trus
     *root = walk.root;
     return 1;
   };
-  if (!startWalk(walk, c, t0, t1)) return done();
+  if (!startWalk(walk, c, t0, t1, b)) return done();
   // p' (a cubic) and the pieces on which it is monotonic, split at the roots
   // of p'' = A t^2 + 2 B t + C.
   const double d[4] = {c[1], 2 * c[2], 3 * c[3], 4 * c[4]};
@@ -257,7 +281,7 @@ int quarticFirst(const double *c, double t0, double t1, double *root, bool &trus
     dv = w;
     dSign = s;
   }
-  walk.next(t1, true);
+  endWalk(walk, t1, b);
   return done();
 }
 

@@ -1,19 +1,22 @@
 // The fast path's answer to what an intersection test asks: only the
 // smallest root of a polynomial of degree 1 to 4 inside [t0, t1].
 //
-// The monotone pieces of p are walked from t0 and the walk stops at the first
-// sign change, so only one root is ever refined:
+// First the Bernstein signs on [t0, t1] (FastKernels.h): no variation
+// proves there is no root, one that there is exactly one, refined at once.
+// Otherwise the monotone pieces of p are walked from t0 and the walk stops at
+// the first sign change, so only one root is ever refined:
 //   degree 2  the cancellation-free quadratic (FastInterval.h), its smaller
 //             root inside.
 //   degree 3  the closed-form critical points (a quadratic) cut [t0, t1]
 //             into monotone pieces; the signs of p at the piece ends, in
-//             order, find the first piece with a sign change; Halley's
+//             order, find the first piece with a sign change; the bracket
 //             iteration (FastKernels.h) refines that root alone.
 //   degree 4  the critical points are the roots of the cubic p', found
 //             lazily the same way (p'' is a quadratic: closed form), each
-//             only when the walk reaches it; then as the cubic.
-// No cube root, arccosine, cosine or resolvent: a miss costs a square root
-// and a few evaluations (plus, for a quartic, the critical points passed).
+//             only when the walk reaches it and only as precisely as the
+//             walk needs (until p's sign is settled on the whole bracket of
+//             p''s root); then as the cubic.
+// No cube root, arccosine, cosine or resolvent.
 //
 // Conventions as RootSolver.h (coeffs[i] multiplies t^i); `degree` must be
 // the effective degree (nonzero leading coefficient). Returns 1 with *root
