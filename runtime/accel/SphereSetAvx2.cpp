@@ -53,12 +53,12 @@ IMAGIN_AVX2 inline void setLanes(const WideRay &r, Lanes &l) {
 // multiply-add, whose single rounding the margin analysis does not assume.
 IMAGIN_AVX2 inline unsigned testNode(const Node &n, const Lanes &l, __m256 tMin, __m256 tMax, __m256 &tEnter) {
   const int *nr = l.nearRow, *fr = l.farRow;
-  __m256 nx = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n.box[nr[0]]), l.nearO[0]), l.inv[0]);
-  __m256 ny = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n.box[nr[1]]), l.nearO[1]), l.inv[1]);
-  __m256 nz = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n.box[nr[2]]), l.nearO[2]), l.inv[2]);
-  __m256 fx = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n.box[fr[0]]), l.farO[0]), l.inv[0]);
-  __m256 fy = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n.box[fr[1]]), l.farO[1]), l.inv[1]);
-  __m256 fz = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n.box[fr[2]]), l.farO[2]), l.inv[2]);
+  __m256 nx = _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(n.box[nr[0]]), l.nearO[0]), l.inv[0]);
+  __m256 ny = _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(n.box[nr[1]]), l.nearO[1]), l.inv[1]);
+  __m256 nz = _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(n.box[nr[2]]), l.nearO[2]), l.inv[2]);
+  __m256 fx = _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(n.box[fr[0]]), l.farO[0]), l.inv[0]);
+  __m256 fy = _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(n.box[fr[1]]), l.farO[1]), l.inv[1]);
+  __m256 fz = _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(n.box[fr[2]]), l.farO[2]), l.inv[2]);
   // vmaxps/vminps return the second operand when either is NaN: the running
   // bound is kept, so a NaN (0 * inf) never rejects a box.
   __m256 t0 = _mm256_max_ps(nz, _mm256_max_ps(ny, _mm256_max_ps(nx, tMin)));
@@ -67,12 +67,14 @@ IMAGIN_AVX2 inline unsigned testNode(const Node &n, const Lanes &l, __m256 tMin,
   return unsigned(_mm256_movemask_ps(_mm256_cmp_ps(t0, t1, _CMP_LE_OQ)));
 }
 
+// A node spans four or five cache lines (240 bytes, 16-byte aligned).
 IMAGIN_AVX2 inline void prefetch(const Node *n) {
   const char *p = reinterpret_cast<const char *>(n);
   _mm_prefetch(p, _MM_HINT_T0);
   _mm_prefetch(p + 64, _MM_HINT_T0);
   _mm_prefetch(p + 128, _MM_HINT_T0);
   _mm_prefetch(p + 192, _MM_HINT_T0);
+  _mm_prefetch(p + sizeof(Node) - 1, _MM_HINT_T0);
 }
 
 // Calls leaf(first, count, tMax) for the leaves the ray enters before tMax,

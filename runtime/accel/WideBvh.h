@@ -19,8 +19,10 @@
 
 namespace imagin {
 
-// A node of a W-wide tree (W = 4: SSE, two cache lines; W = 8: AVX2, four).
-template <int W> struct alignas(64) WideNode {
+// A node of a W-wide tree (W = 4: SSE, 128 bytes, two cache lines; W = 8:
+// AVX2, 240 bytes, 16-byte aligned and read with unaligned 8-float loads: not
+// padded to 256, which would be a sixteenth more memory per sphere).
+template <int W> struct alignas(W == 8 ? 16 : 64) WideNode {
   static constexpr int kWidth = W;
   static constexpr uint32_t kEmpty = 0xffffffffu;
   float box[6][W];          // rows lo.x lo.y lo.z hi.x hi.y hi.z, one column per child
@@ -32,7 +34,7 @@ template <int W> struct alignas(64) WideNode {
 using WideBvhNode = WideNode<4>;
 using WideBvhNode8 = WideNode<8>;
 static_assert(sizeof(WideNode<4>) == 128, "a 4-wide node is two cache lines");
-static_assert(sizeof(WideNode<8>) == 256, "an 8-wide node is four cache lines");
+static_assert(sizeof(WideNode<8>) == 240, "an 8-wide node is 240 bytes");
 
 template <int W> class WideTree {
 public:
