@@ -159,9 +159,23 @@ void benchRoots(const char *name, int degree, int reps) {
     int n = findRootsInInterval(in.c, in.degree, in.t0, in.t1, roots);
     return n > 0 ? roots[0] : 0.0;
   });
+  // What the shapes call on an interval: all roots (solveInInterval, Fast)
+  // and the nearest only (solveFirstInInterval, Fast), both with fall-back.
+  double interval = 0, first = 0;
+  if (degree <= 4) {
+    interval = nsPerCall(inputs, reps, [&](const Input &in) {
+      int n = solveInInterval(in.c, in.degree, in.t0, in.t1, roots, SolverMode::Fast);
+      return n > 0 ? roots[0] : 0.0;
+    });
+    first = nsPerCall(inputs, reps, [&](const Input &in) {
+      int n = solveFirstInInterval(in.c, in.degree, in.t0, in.t1, roots, SolverMode::Fast);
+      return n > 0 ? roots[0] : 0.0;
+    });
+  }
   if (degree <= 4)
-    std::printf("%-22s fast %7.1f ns  robust %7.1f ns  (robust/fast %4.1fx)\n", name, fast, robust,
-                robust / fast);
+    std::printf("%-22s closed form %7.1f ns  robust %7.1f ns  (robust/closed %4.1fx) | on [-1, 1]: fast all "
+                "roots %7.1f ns (robust/fast %4.1fx), fast nearest root %7.1f ns (robust/fast %4.1fx)\n",
+                name, fast, robust, robust / fast, interval, robust / interval, first, robust / first);
   else
     std::printf("%-22s robust %7.1f ns\n", name, robust);
 }
@@ -212,13 +226,14 @@ double nsPerTest(const Shape &shape, const std::vector<Ray> &rays, int reps) {
 // really hands to the solver on these rays (recorded from the sturm-off
 // shape), replayed through the fast path (exclusion, closed form, fall-back:
 // what `sturm off` runs) and through the robust path (what `sturm on` runs).
-void benchShape(const char *name, const Shape &off, const Shape &on, const std::vector<Ray> &rays, int reps) {
+void benchShape(const char *name, const Shape &off, const Shape &on, const std::vector<Ray> &rays, int reps,
+                const std::vector<Ray> *recordRays = nullptr) {
   Pair shape = bestOf([&] { return nsPerTest(off, rays, reps); }, [&] { return nsPerTest(on, rays, reps); });
 
-  std::vector<SolverCall> storage(rays.size() * 8);   // the shapes make 0.01-1.6 solves per ray
+  std::vector<SolverCall> storage((recordRays ? recordRays->size() : rays.size()) * 8);   // the shapes make 0.01-1.6 solves per ray
   SolverRecorder recorder{storage.data(), storage.size(), 0};
   setThreadSolverRecorder(&recorder);
-  nsPerTest(off, rays, 1);
+  nsPerTest(off, recordRays ? *recordRays : rays, 1);
   setThreadSolverRecorder(nullptr);
   std::vector<SolverCall> calls(storage.begin(), storage.begin() + recorder.count);
 
@@ -254,7 +269,7 @@ void benchShape(const char *name, const Shape &off, const Shape &on, const std::
         });
       },
       [&] { return replay([&](const SolverCall &c) { return findRootsInInterval(c.coeffs, c.degree, c.t0, c.t1, roots); }); });
-  const double perRay = double(calls.size()) / double(rays.size());
+  const double perRay = double(calls.size()) / double(recordRays ? recordRays->size() : rays.size());
   std::printf("%-26s shape test: sturm off %7.1f ns  on %7.1f ns  (on/off %4.2fx) | per solve (%.2f/ray, %4.1f%% with "
               "roots, %4.1f%% excluded, %3.0f%% nearest only): fast %6.1f ns  robust %6.1f ns  (robust/fast %4.2fx)  fallback %5.2f%%\n",
               name, shape.a, shape.b, shape.b / shape.a, perRay, 100.0 * double(withRoots) / std::max<size_t>(1, calls.size()),
@@ -266,16 +281,16 @@ void benchShape(const char *name, const Shape &off, const Shape &on, const std::
 // Whole intersection tests of the shapes (torus, prism, surface of revolution).
 void benchShapes(int reps) {
   const std::vector<Ray> rays = benchRays(1.3, 0.4);
-  // Thin tori see 0.01-0.04 solves per ray: 16 times the rays (the same
-  // distribution, 16 times fewer passes) so that their solve figures rest on
-  // ~650-2300 calls rather than ~40-150.
+  // Thin tori see 0.01-0.04 solves per ray: their solver workload is recorded
+  // on 16 times the rays (the same distribution) so that the solve figures
+  // rest on ~650-2300 calls rather than ~40-150; the shape test keeps the
+  // 4096 rays of the others.
   const std::vector<Ray> manyRays = benchRays(1.3, 0.4, 16 * 4096);
   for (double ratio : {0.3, 0.01, 0.001}) {
     TorusShape off({0, 0, 0}, {0.2, 0.3, 1}, 1, ratio, false), on({0, 0, 0}, {0.2, 0.3, 1}, 1, ratio, true);
     char name[64];
     std::snprintf(name, sizeof name, "torus r/R=%g", ratio);
-    if (ratio < 0.1) benchShape(name, off, on, manyRays, std::max(1, reps / 16));
-    else benchShape(name, off, on, rays, reps);
+    benchShape(name, off, on, rays, reps, ratio < 0.1 ? &manyRays : nullptr);
   }
   std::vector<Curve2D> blob;
   const double pts[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};

@@ -34,7 +34,7 @@ struct Value {
   double value, first, second, bound;
 };
 
-template <int N> inline Value evaluate(const double *c, double t) {
+template <int N> [[gnu::always_inline]] inline Value evaluate(const double *c, double t) {
   double y = c[N], d1 = 0, d2 = 0, mu = std::fabs(y) * 0.5;
   const double at = std::fabs(t);
 #pragma GCC unroll 8
@@ -150,7 +150,7 @@ template <int N> struct BernsteinSigns {
   double crossing;
 };
 
-template <int N> inline BernsteinSigns<N> bernsteinSigns(const double *c, double t0, double t1) {
+template <int N> [[gnu::always_inline]] inline BernsteinSigns<N> bernsteinSigns(const double *c, double t0, double t1) {
   double a[N + 1], m[N + 1];
 #pragma GCC unroll 8
   for (int i = 0; i <= N; ++i) {
