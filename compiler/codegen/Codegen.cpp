@@ -73,7 +73,9 @@ bool planScene(const CompileInput &input, const CodegenOptions &options, Target 
   bool random = codegen::moduleUsesRandom(ir);
 
   if (!input.clockDependent) {
-    if (input.staticScene) {
+    if (input.staticScene && input.consumableStaticScene == input.staticScene) {
+      plan.scene = std::move(*input.consumableStaticScene);
+    } else if (input.staticScene) {
       plan.scene = *input.staticScene;
     } else {
 #ifdef IMAGIN_HAVE_EVAL

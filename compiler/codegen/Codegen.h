@@ -29,6 +29,11 @@ struct CompileInput {
   std::vector<std::string> searchPath;
   std::string sceneName;              // for messages and default output names
   uint64_t staticSeed = 0;            // the seed staticScene was evaluated with (rnd/irnd)
+  // Set to staticScene (made non-const) when the caller has no further use for
+  // it: the back end then moves the scene into what it compiles instead of
+  // copying it (at 10^5 objects the copy was a fifth of --jit's setup time).
+  // The input must then be compiled only once.
+  Scene *consumableStaticScene = nullptr;
 };
 
 // --emit=llvm: the optimised module as text.

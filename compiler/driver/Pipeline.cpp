@@ -170,6 +170,7 @@ int runPipeline(const DriverOptions &opt, SourceManager &sources, Diagnostics &d
   input.module = &module;
   input.clockDependent = clockDependent;
   input.staticScene = clockDependent ? nullptr : &scene;
+  input.consumableStaticScene = clockDependent ? nullptr : &scene;   // compiled once below, not used after
   input.staticSeed = opt.run.seed;
   input.searchPath = searchPath;
   input.sceneName = opt.scene;

@@ -5,12 +5,14 @@
 #include "runtime/exe/CompiledScene.h"
 #include "runtime/exe/RenderArgs.h"
 #include "runtime/exe/SceneRunner.h"
+#include "runtime/platform/HugePages.h"
 
 #include <filesystem>
 #include <iostream>
 
 extern "C" int imagin_executable_main(int argc, char **argv, const ImgCompiledScene *scene) {
   using namespace imagin;
+  preferHugePages();   // big scenes: one page fault per 2 MiB of heap, not per 4 KiB
   const ImgCompiledScene &compiled = *scene;
   std::string program = argc > 0 ? std::filesystem::path(argv[0]).filename().string() : "scene";
   RenderArgs args;
