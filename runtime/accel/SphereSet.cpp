@@ -5,6 +5,8 @@
 #include "runtime/accel/SphereSetAvx2.h"
 #include "runtime/accel/WideBvhTraversal.h"
 
+#include <cstdlib>
+
 namespace imagin {
 
 namespace {
@@ -54,7 +56,8 @@ void SphereSet::build(Traversal traversal) {
   records_.shrink_to_fit();
   payload_.shrink_to_fit();
   binary.releaseOrder();
-  const bool wide8 = traversal == Traversal::Avx2 || traversal == Traversal::Auto;
+  const bool wide8 =
+      traversal == Traversal::Avx2 || (traversal == Traversal::Auto && !std::getenv("IMAGIN_NO_AVX2"));
   if (wide8 && avx2::available()) {
     bvh_ = WideBvh();
     bvh8_.collapse(binary);

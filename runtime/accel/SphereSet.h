@@ -35,8 +35,10 @@ public:
     radii_.push_back(radius);
     payload_.push_back(payload);
   }
-  // Which traversal build() prepares: Auto picks AVX2 where the CPU allows.
-  // Asking for AVX2 on a CPU without it gives SSE2 (the results are the same).
+  // Which traversal build() prepares: Auto picks AVX2 where the CPU allows
+  // (and the environment variable IMAGIN_NO_AVX2 is not set: the baseline
+  // path end to end, for tests and comparisons). Asking for AVX2 on a CPU
+  // without it gives SSE2 (the results are the same).
   enum class Traversal { Auto, Sse2, Avx2 };
   static bool avx2Available();
   // Builds the tree and reorders the records; add nothing after.
