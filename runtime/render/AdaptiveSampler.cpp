@@ -1,6 +1,7 @@
 // Rounds of doubling sample counts on the pixels still above the error target.
 #include "runtime/render/AdaptiveSampler.h"
 
+#include "runtime/render/PixelSample.h"
 #include "runtime/render/TileScheduler.h"
 
 #include <algorithm>
@@ -94,13 +95,7 @@ void renderAdaptive(const CameraModel &camera, const Integrator &integrator, con
               const uint32_t split = have == 0 ? add / 2 : 0;
               Color head{0, 0, 0}, tail{0, 0, 0};
               for (uint32_t s = first; s < first + add; ++s) {
-                Sample2 pix = sampler.get(PixelSampler::kPixelPair, s);
-                Sample2 lens = camera.hasDepthOfField() ? sampler.get(PixelSampler::kLensPair, s)
-                                                        : Sample2{0.5, 0.5};   // a pinhole ignores it
-                Ray ray;
-                Color c{0, 0, 0};
-                if (camera.primaryRay(x + pix.x, y + pix.y, lens, ray))   // else outside a fullfisheye
-                  c = integrator.radiance(ray, sampler, s, counter);
+                Color c = pixelSample(camera, integrator, sampler, x, y, s, false, counter);
                 for (int k = 0; k < 3; ++k)
                   if (!std::isfinite(c[k])) c[k] = 0;
                 (s - first < split ? head : tail) += c;

@@ -4,6 +4,7 @@
 #include "runtime/render/AdaptiveSampler.h"
 #include "runtime/render/CameraModel.h"
 #include "runtime/render/Integrator.h"
+#include "runtime/render/PixelSample.h"
 #include "runtime/render/Progress.h"
 #include "runtime/render/RenderImage.h"
 #include "runtime/render/TileScheduler.h"
@@ -108,16 +109,9 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
             sampler.px = uint32_t(x);
             sampler.py = uint32_t(y);
             Color sum{0, 0, 0};
-            for (int s = 0; s < spp; ++s) {
-              // One sample sits at the pixel's center; more are spread over it.
-              Sample2 pix = spp == 1 ? Sample2{0.5, 0.5} : sampler.get(PixelSampler::kPixelPair, uint32_t(s));
-              // A pinhole camera ignores the lens sample: do not draw it.
-              Sample2 lens = camera.hasDepthOfField() ? sampler.get(PixelSampler::kLensPair, uint32_t(s))
-                                                      : Sample2{0.5, 0.5};
-              Ray ray;
-              if (!camera.primaryRay(x + pix.x, y + pix.y, lens, ray)) continue;   // outside a fullfisheye
-              sum += integrator.radiance(ray, sampler, uint32_t(s), counter);
-            }
+            // One sample sits at the pixel's center; more are spread over it.
+            for (int s = 0; s < spp; ++s)
+              sum += pixelSample(camera, integrator, sampler, x, y, uint32_t(s), spp == 1, counter);
             Color c = sum / double(spp);
             for (int k = 0; k < 3; ++k)
               if (!std::isfinite(c[k])) c[k] = 0;
