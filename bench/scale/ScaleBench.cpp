@@ -12,6 +12,7 @@
 //   scale_bench [--min N] [--max N] [--threads T] [--width W --height H] [--quick]
 #include "SphereField.h"
 
+#include "runtime/platform/HugePages.h"
 #include "runtime/render/CameraModel.h"
 #include "runtime/render/RenderImage.h"
 #include "runtime/render/SceneGeometry.h"
@@ -88,6 +89,9 @@ double nearestSeconds(const SceneGeometry &g, const CameraModel &cam, int w, int
 } // namespace
 
 int main(int argc, char **argv) {
+  // As imaginc and render executables do (runtime/platform/HugePages.h);
+  // IMAGIN_HUGEPAGES=0 measures without.
+  const bool hugePages = preferHugePages();
   int minN = 1000, maxN = 1000000, width = 640, height = 480, threads = 2;
   for (int i = 1; i < argc; ++i) {
     auto next = [&] { return i + 1 < argc ? std::atoi(argv[++i]) : 0; };
@@ -103,7 +107,8 @@ int main(int argc, char **argv) {
     }
   }
   if (threads < 1) threads = 1;
-  std::printf("scale_bench: %dx%d, 1 spp, %d threads\n", width, height, threads);
+  std::printf("scale_bench: %dx%d, 1 spp, %d threads, heap %s\n", width, height, threads,
+              hugePages ? "advised for huge pages" : "in 4 KiB pages");
   std::printf("%9s %9s %9s %10s %9s %11s %9s %10s %11s %9s\n", "objects", "build_s", "build_cpu", "B/sphere", "frame_s", "frame_cpu/T",
               "ns/ray", "query_ns", "query/log2n", "ratio");
   double firstPerLog = 0;
