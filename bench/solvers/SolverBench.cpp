@@ -269,6 +269,27 @@ void benchShape(const char *name, const Shape &off, const Shape &on, const std::
         });
       },
       [&] { return replay([&](const SolverCall &c) { return findRootsInInterval(c.coeffs, c.degree, c.t0, c.t1, roots); }); });
+  // The same two replays on the calls split by how many roots the robust
+  // path lists (0, 1, 2 or more): where the fast path's time goes.
+  std::vector<SolverCall> byRoots[3];
+  for (const SolverCall &c : calls)
+    byRoots[std::min(2, findRootsInInterval(c.coeffs, c.degree, c.t0, c.t1, roots))].push_back(c);
+  double split[3][2] = {};
+  for (int k = 0; k < 3; ++k) {
+    if (byRoots[k].empty()) continue;
+    std::swap(calls, byRoots[k]);
+    Pair p = bestOf(
+        [&] {
+          return replay([&](const SolverCall &c) {
+            return c.firstOnly ? solveFirstInInterval(c.coeffs, c.degree, c.t0, c.t1, roots, SolverMode::Fast)
+                               : solveInInterval(c.coeffs, c.degree, c.t0, c.t1, roots, SolverMode::Fast);
+          });
+        },
+        [&] { return replay([&](const SolverCall &c) { return findRootsInInterval(c.coeffs, c.degree, c.t0, c.t1, roots); }); });
+    std::swap(calls, byRoots[k]);
+    split[k][0] = p.a;
+    split[k][1] = p.b;
+  }
   const double perRay = double(calls.size()) / double(recordRays ? recordRays->size() : rays.size());
   std::printf("%-26s shape test: sturm off %7.1f ns  on %7.1f ns  (on/off %4.2fx) | per solve (%.2f/ray, %4.1f%% with "
               "roots, %4.1f%% excluded, %3.0f%% nearest only): fast %6.1f ns  robust %6.1f ns  (robust/fast %4.2fx)  fallback %5.2f%%\n",
@@ -276,6 +297,11 @@ void benchShape(const char *name, const Shape &off, const Shape &on, const std::
               100.0 * double(excluded) / std::max<size_t>(1, calls.size()),
               100.0 * double(firstOnly) / std::max<size_t>(1, calls.size()), solve.a, solve.b, solve.b / solve.a,
               100.0 * double(stats.fallbacks) / double(std::max<uint64_t>(1, stats.calls)));
+  std::printf("%-26s   by roots (share: fast / robust ns): 0 (%4.1f%%: %5.1f / %6.1f)  1 (%4.1f%%: %5.1f / %6.1f)  "
+              "2+ (%4.1f%%: %5.1f / %6.1f)\n",
+              "", 100.0 * double(byRoots[0].size()) / std::max<size_t>(1, calls.size()), split[0][0], split[0][1],
+              100.0 * double(byRoots[1].size()) / std::max<size_t>(1, calls.size()), split[1][0], split[1][1],
+              100.0 * double(byRoots[2].size()) / std::max<size_t>(1, calls.size()), split[2][0], split[2][1]);
 }
 
 // Whole intersection tests of the shapes (torus, prism, surface of revolution).

@@ -150,6 +150,27 @@ template <int N> struct BernsteinSigns {
   double crossing;
 };
 
+// The Taylor shift of p (degree N) to t0, a_i = p^(i)(t0) / i!, each as its
+// own Horner evaluation at t0 (of the i-th derivative's coefficients over i!),
+// so the N + 1 of them run side by side instead of the N (N + 1) / 2 dependent
+// steps of the classical shift; m_i the same sums on |c| and |t0| (each term's
+// magnitude, the bound the sign test needs).
+template <int N> [[gnu::always_inline]] inline void taylorShift(const double *c, double t0, double *a, double *m) {
+  const double at0 = std::fabs(t0);
+#pragma GCC unroll 8
+  for (int i = 0; i <= N; ++i) {
+    double y = c[N] * BernsteinWeights::binomial(N, i), mu = std::fabs(y);
+#pragma GCC unroll 8
+    for (int k = N - 1; k >= i; --k) {
+      const double weight = BernsteinWeights::binomial(k, i);   // C(k, i): from t^k's i-th derivative / i!
+      y = y * t0 + c[k] * weight;
+      mu = mu * at0 + std::fabs(c[k]) * weight;
+    }
+    a[i] = y;
+    m[i] = mu;
+  }
+}
+
 template <int N> [[gnu::always_inline]] inline BernsteinSigns<N> bernsteinSigns(const double *c, double t0, double t1) {
   double a[N + 1], m[N + 1];
 #pragma GCC unroll 8
@@ -204,6 +225,66 @@ template <int N> [[gnu::always_inline]] inline BernsteinSigns<N> bernsteinSigns(
   out.last = b;
   // Control point k sits at t0 + h k / N; the polygon's edge from k - 1 to k
   // crosses zero at the fraction before / (before - after) of it.
+  if (variations > 0) out.crossing = t0 + h * ((change - 1) + before / (before - after)) * (1.0 / N);
+  return out;
+}
+
+// The cubic's version (the prism's walls and the surface of revolution's
+// segments): the Taylor shift as four independent Horner chains
+// (taylorShift), then all four coefficients and their certainty, and the
+// sign changes counted with selects: no branch on the data before the one
+// that dispatches on the count (those calls mix no root and one root, so the
+// per-coefficient branches above mispredicted). The same decisions as the
+// generic loop. Measured slower for the torus's quartics, which keep it.
+template <> [[gnu::always_inline]] inline BernsteinSigns<3> bernsteinSigns<3>(const double *c, double t0, double t1) {
+  constexpr int N = 3;
+  double a[N + 1], m[N + 1];
+  if (t0 != 0) {
+    taylorShift<N>(c, t0, a, m);   // the prism's walls, solved on [-margin, 1 + margin]
+  } else {
+#pragma GCC unroll 8
+    for (int i = 0; i <= N; ++i) {
+      a[i] = c[i];
+      m[i] = std::fabs(c[i]);
+    }
+  }
+  const double h = t1 - t0;
+  double power = h;
+#pragma GCC unroll 8
+  for (int i = 1; i <= N; ++i) {
+    a[i] *= power;
+    m[i] *= power;
+    power *= h;
+  }
+  const double unit = kEps * 8 * (N + 2);
+  double b[N + 1];
+  bool certain = std::fabs(a[0]) > unit * m[0];
+  b[0] = a[0];
+#pragma GCC unroll 8
+  for (int k = 1; k <= N; ++k) {
+    double bk = a[0], mb = m[0];
+#pragma GCC unroll 8
+    for (int i = 1; i <= k; ++i) {
+      bk += kBernsteinWeights.w[N][k][i] * a[i];
+      mb += kBernsteinWeights.w[N][k][i] * m[i];
+    }
+    b[k] = bk;
+    certain &= std::fabs(bk) > unit * mb;
+  }
+  BernsteinSigns<N> out{-1, a[0], 0, 0};
+  if (!certain) return out;
+  int variations = 0;
+  double before = 0, after = 0, change = 0;
+#pragma GCC unroll 8
+  for (int k = 1; k <= N; ++k) {
+    const bool flips = (b[k] > 0) != (b[k - 1] > 0);
+    variations += flips;
+    before = flips ? b[k - 1] : before;   // the last change wins
+    after = flips ? b[k] : after;
+    change = flips ? double(k) : change;
+  }
+  out.variations = variations;
+  out.last = b[N];
   if (variations > 0) out.crossing = t0 + h * ((change - 1) + before / (before - after)) * (1.0 / N);
   return out;
 }
