@@ -71,7 +71,7 @@ std::string tracerVariantSymbol(unsigned features) {
 
 unsigned tracerFeaturesOfScene(const Scene &scene) {
   SceneGeometry geometry;
-  geometry.build(scene.objects, {});
+  geometry.buildLeaves(scene.objects);   // the leaves are what the rule reads: no BVH
   return tracerFeaturesOf(scene, geometry);
 }
 

@@ -290,7 +290,7 @@ void SceneGeometry::addTopLevel(const Object &o, const Warn &warn) {
 }
 
 template <class ObjectAt>
-void SceneGeometry::buildObjects(size_t count, ObjectAt objectAt, bool keepRanges, const Warn &warn) {
+void SceneGeometry::buildObjects(size_t count, ObjectAt objectAt, bool keepRanges, const Warn &warn, bool accelerate) {
   leaves_.clear();
   nodes_.clear();
   bounded_.clear();
@@ -311,6 +311,7 @@ void SceneGeometry::buildObjects(size_t count, ObjectAt objectAt, bool keepRange
     addTopLevel(objectAt(i), warn);
     if (keepRanges) objectLeaves_.push_back({first, uint32_t(leaves_.size()) - first});
   }
+  if (!accelerate) return;
   if (compactSpheres_->finish()) bounded_.push_back(compactSpheres_);
   spheresOnly_ = bounded_.size() == 1 && bounded_[0] == compactSpheres_;
   unboundedOpaque_ = std::all_of(unbounded_.begin(), unbounded_.end(), [](const GeoNode *n) { return n->opaque; });
@@ -327,6 +328,10 @@ void SceneGeometry::buildObjects(size_t count, ObjectAt objectAt, bool keepRange
 
 void SceneGeometry::build(const std::vector<Object> &objects, const Warn &warn) {
   buildObjects(objects.size(), [&](size_t i) -> const Object & { return objects[i]; }, false, warn);
+}
+
+void SceneGeometry::buildLeaves(const std::vector<Object> &objects) {
+  buildObjects(objects.size(), [&](size_t i) -> const Object & { return objects[i]; }, false, {}, false);
 }
 
 void SceneGeometry::buildFixed(const std::vector<Object> &objects, const Warn &warn) {

@@ -133,6 +133,10 @@ public:
   // see *frame.fixed (built by buildFixed), which must outlive this and not
   // be rebuilt meanwhile.
   void buildFrame(const FrameObjects &frame, const Warn &warn);
+  // Only the leaves (shapes, materials, which leaf shades which), without the
+  // sphere set's tree or the top-level BVH: enough for leaves() (the tracer
+  // features of a scene, chosen at compile time), not for queries.
+  void buildLeaves(const std::vector<Object> &objects);
 
   // After buildFixed or buildFrame, the leaves of the i-th object built
   // from: ownLeaves()[first, first + count).
@@ -158,7 +162,7 @@ public:
 private:
   // keepRanges: fill objectLeaves_ (8 bytes an object, so only when asked).
   template <class ObjectAt>
-  void buildObjects(size_t count, ObjectAt objectAt, bool keepRanges, const Warn &warn);
+  void buildObjects(size_t count, ObjectAt objectAt, bool keepRanges, const Warn &warn, bool accelerate = true);
   GeoNode *buildNode(const Object &o, const Warn &warn);
   void addTopLevel(const Object &o, const Warn &warn);
   bool nearestHere(const Ray &ray, double tMin, double tMax, SceneHit &hit) const;
