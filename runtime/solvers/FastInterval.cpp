@@ -14,37 +14,6 @@ namespace {
 
 using namespace fast;
 
-int quadraticInInterval(double a, double b, double c, double t0, double t1, double *roots, bool &trusted) {
-  // Far outside the unit range b^2 and 4ac would overflow or underflow: scale
-  // all three by a power of two (exact; the roots do not change).
-  const double largest = std::max(std::fabs(a), std::max(std::fabs(b), std::fabs(c)));
-  if (largest > 0x1p480 || largest < 0x1p-480) {
-    const int e = std::ilogb(largest);
-    a = std::ldexp(a, -e);
-    b = std::ldexp(b, -e);
-    c = std::ldexp(c, -e);
-    if (a == 0) {   // the leading term underflowed: let the robust path decide
-      trusted = false;
-      return 0;
-    }
-  }
-  bool ambiguous = false;
-  const double disc = accurateDiscriminant(a, b, c, ambiguous);
-  if (ambiguous) {   // a tangent (double root) or a near miss: the robust path decides
-    trusted = false;
-    return 0;
-  }
-  if (disc < 0) return 0;
-  // disc > 0 beyond rounding, so sqrt(disc) > 0 and q != 0.
-  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
-  double r0 = q / a, r1 = c / q;
-  if (r0 > r1) std::swap(r0, r1);
-  int n = 0;
-  if (r0 >= t0 && r0 <= t1) roots[n++] = r0;
-  if (r1 >= t0 && r1 <= t1) roots[n++] = r1;
-  return n;
-}
-
 int cubicInInterval(const double *c, double t0, double t1, double *roots, bool &trusted) {
   // The Bernstein signs settle most calls in a few dozen flops, before the
   // square root and the evaluations at the critical points: no root, or
@@ -108,9 +77,7 @@ int cubicInInterval(const double *c, double t0, double t1, double *roots, bool &
 int solveFastInInterval(const double *coeffs, int degree, double t0, double t1, double *roots, bool *trusted) {
   bool good = true;
   int n = 0;
-  bool usable = degree >= 0 && degree <= 3 && std::isfinite(t0) && std::isfinite(t1) && t0 <= t1;
-  for (int i = 0; usable && i <= degree; ++i) usable = std::isfinite(coeffs[i]);
-  if (!usable || (degree >= 1 && coeffs[degree] == 0)) {
+  if (!fastInputUsable(coeffs, degree, 3, t0, t1)) {
     good = false;
   } else if (degree == 0) {
     good = coeffs[0] != 0;   // the zero polynomial has no answer to give
@@ -119,7 +86,7 @@ int solveFastInInterval(const double *coeffs, int degree, double t0, double t1, 
     if (!std::isfinite(r)) good = false;
     else if (r >= t0 && r <= t1) roots[n++] = r;
   } else if (degree == 2) {
-    n = quadraticInInterval(coeffs[2], coeffs[1], coeffs[0], t0, t1, roots, good);
+    n = quadraticRootsInInterval(coeffs[2], coeffs[1], coeffs[0], t0, t1, roots, good);
   } else {
     n = cubicInInterval(coeffs, t0, t1, roots, good);
   }

@@ -8,6 +8,7 @@
 // of its own computation: no absolute epsilon.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -100,6 +101,51 @@ inline void quadraticPair(double A, double B, double C, double disc, double &e0,
   if (e0 > e1) std::swap(e0, e1);
 }
 
+// The real roots of a t^2 + b t + c (a != 0) in [t0, t1], ascending, into
+// roots[0..1]; the count. `trusted` is cleared (and 0 returned) where the
+// robust path must decide: a tangent or near miss, or a leading term that
+// underflows when the coefficients are scaled.
+inline int quadraticRootsInInterval(double a, double b, double c, double t0, double t1, double *roots,
+                                    bool &trusted) {
+  // Far outside the unit range b^2 and 4ac would overflow or underflow: scale
+  // all three by a power of two (exact; the roots do not change).
+  const double largest = std::max(std::fabs(a), std::max(std::fabs(b), std::fabs(c)));
+  if (largest > 0x1p480 || largest < 0x1p-480) {
+    const int e = std::ilogb(largest);
+    a = std::ldexp(a, -e);
+    b = std::ldexp(b, -e);
+    c = std::ldexp(c, -e);
+    if (a == 0) {   // the leading term underflowed: let the robust path decide
+      trusted = false;
+      return 0;
+    }
+  }
+  bool ambiguous = false;
+  const double disc = accurateDiscriminant(a, b, c, ambiguous);
+  if (ambiguous) {   // a tangent (double root) or a near miss: the robust path decides
+    trusted = false;
+    return 0;
+  }
+  if (disc < 0) return 0;
+  // disc > 0 beyond rounding, so sqrt(disc) > 0 and q != 0.
+  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+  double r0 = q / a, r1 = c / q;
+  if (r0 > r1) std::swap(r0, r1);
+  int n = 0;
+  if (r0 >= t0 && r0 <= t1) roots[n++] = r0;
+  if (r1 >= t0 && r1 <= t1) roots[n++] = r1;
+  return n;
+}
+
+// Whether the fast paths may take the polynomial at all: a degree they
+// handle (up to maxDegree), finite coefficients and interval, and a nonzero
+// leading coefficient (degree 0 aside).
+inline bool fastInputUsable(const double *coeffs, int degree, int maxDegree, double t0, double t1) {
+  bool usable = degree >= 0 && degree <= maxDegree && std::isfinite(t0) && std::isfinite(t1) && t0 <= t1;
+  for (int i = 0; usable && i <= degree; ++i) usable = std::isfinite(coeffs[i]);
+  return usable && !(degree >= 1 && coeffs[degree] == 0);
+}
+
 // Whether p(x + h) is within p's rounding bound at x, so that the evaluation
 // confirming a step h can be skipped. A polynomial of degree <= 4 equals its
 // Taylor expansion at x, p(x + h) = f + h (f' + h (f''/2 + h (f'''/6 + h f''''/24))),
@@ -171,6 +217,18 @@ template <int N> [[gnu::always_inline]] inline void taylorShift(const double *c,
   }
 }
 
+// The Taylor coefficients a (and their magnitudes m) of p(t0 + h s) from
+// those of p(t0 + s): a_i h^i.
+template <int N> [[gnu::always_inline]] inline void scaleToInterval(double *a, double *m, double h) {
+  double power = h;
+#pragma GCC unroll 8
+  for (int i = 1; i <= N; ++i) {
+    a[i] *= power;
+    m[i] *= power;
+    power *= h;
+  }
+}
+
 template <int N> [[gnu::always_inline]] inline BernsteinSigns<N> bernsteinSigns(const double *c, double t0, double t1) {
   double a[N + 1], m[N + 1];
 #pragma GCC unroll 8
@@ -189,13 +247,7 @@ template <int N> [[gnu::always_inline]] inline BernsteinSigns<N> bernsteinSigns(
       }
   }
   const double h = t1 - t0;
-  double power = h;
-#pragma GCC unroll 8
-  for (int i = 1; i <= N; ++i) {
-    a[i] *= power;
-    m[i] *= power;
-    power *= h;
-  }
+  scaleToInterval<N>(a, m, h);
   const double unit = kEps * 8 * (N + 2);
   BernsteinSigns<N> out{-1, a[0], 0, 0};
   if (!(std::fabs(a[0]) > unit * m[0])) return out;
@@ -249,13 +301,7 @@ template <> [[gnu::always_inline]] inline BernsteinSigns<3> bernsteinSigns<3>(co
     }
   }
   const double h = t1 - t0;
-  double power = h;
-#pragma GCC unroll 8
-  for (int i = 1; i <= N; ++i) {
-    a[i] *= power;
-    m[i] *= power;
-    power *= h;
-  }
+  scaleToInterval<N>(a, m, h);
   const double unit = kEps * 8 * (N + 2);
   double b[N + 1];
   bool certain = std::fabs(a[0]) > unit * m[0];

@@ -144,38 +144,10 @@ int finish(const FirstRootWalk<3> &w, double *root, bool &trusted) {
 }
 
 int quadraticFirst(double a, double b, double c, double t0, double t1, double *root, bool &trusted) {
-  // Far outside the unit range b^2 and 4ac would overflow or underflow: scale
-  // all three by a power of two (exact; the roots do not change).
-  const double largest = std::max(std::fabs(a), std::max(std::fabs(b), std::fabs(c)));
-  if (largest > 0x1p480 || largest < 0x1p-480) {
-    const int e = std::ilogb(largest);
-    a = std::ldexp(a, -e);
-    b = std::ldexp(b, -e);
-    c = std::ldexp(c, -e);
-    if (a == 0) {
-      trusted = false;
-      return 0;
-    }
-  }
-  bool ambiguous = false;
-  const double disc = accurateDiscriminant(a, b, c, ambiguous);
-  if (ambiguous) {   // a tangent (double root) or a near miss: the robust path decides
-    trusted = false;
-    return 0;
-  }
-  if (disc < 0) return 0;
-  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
-  double r0 = q / a, r1 = c / q;
-  if (r0 > r1) std::swap(r0, r1);
-  if (r0 >= t0 && r0 <= t1) {
-    *root = r0;
-    return 1;
-  }
-  if (r1 >= t0 && r1 <= t1) {
-    *root = r1;
-    return 1;
-  }
-  return 0;
+  double roots[2];
+  if (quadraticRootsInInterval(a, b, c, t0, t1, roots, trusted) == 0) return 0;
+  *root = roots[0];   // ascending: the first
+  return 1;
 }
 
 int cubicFirst(const double *c, double t0, double t1, double *root, bool &trusted) {
@@ -290,9 +262,7 @@ int quarticFirst(const double *c, double t0, double t1, double *root, bool &trus
 int solveFirstFastInInterval(const double *coeffs, int degree, double t0, double t1, double *root, bool *trusted) {
   bool good = true;
   int n = 0;
-  bool usable = degree >= 0 && degree <= 4 && std::isfinite(t0) && std::isfinite(t1) && t0 <= t1;
-  for (int i = 0; usable && i <= degree; ++i) usable = std::isfinite(coeffs[i]);
-  if (!usable || (degree >= 1 && coeffs[degree] == 0)) {
+  if (!fastInputUsable(coeffs, degree, 4, t0, t1)) {
     good = false;
   } else if (degree == 0) {
     good = coeffs[0] != 0;   // the zero polynomial has no answer to give

@@ -13,6 +13,7 @@
 namespace imagin {
 namespace {
 
+using test::randomSeparatedPolynomial;
 using test::polynomialFromRoots;
 using test::rootsAcceptable;
 using test::TestPolynomial;
@@ -97,29 +98,10 @@ class ClosedFormRandom : public ::testing::TestWithParam<RandomCase> {};
 TEST_P(ClosedFormRandom, TrustedResultsAreCorrectAndCommon) {
   const RandomCase rc = GetParam();
   std::mt19937_64 rng(1234 + rc.degree * 10 + rc.complexPairs);
-  std::uniform_real_distribution<double> unit(-1, 1);
   int trustedCount = 0, total = 0;
   for (double scale : {1e-8, 1e-4, 1.0, 1e4, 1e8}) {
     for (int trial = 0; trial < 400; ++trial) {
-      std::vector<double> real;
-      std::vector<std::pair<double, double>> pairs;
-      int numReal = rc.degree - 2 * rc.complexPairs;
-      // Well separated: roots at least 2% of the scale apart.
-      for (int i = 0; i < numReal; ++i) {
-        double r;
-        bool separated;
-        do {
-          r = unit(rng) * scale;
-          separated = true;
-          for (double q : real) separated = separated && std::fabs(q - r) > 0.02 * scale;
-        } while (!separated);
-        real.push_back(r);
-      }
-      for (int i = 0; i < rc.complexPairs; ++i)
-        pairs.push_back({unit(rng) * scale, (0.1 + std::fabs(unit(rng))) * scale});
-      double leading = std::ldexp(1.0 + std::fabs(unit(rng)), int(std::lround(unit(rng) * 20)));
-      if (unit(rng) < 0) leading = -leading;
-      TestPolynomial p = polynomialFromRoots(real, pairs, leading);
+      TestPolynomial p = randomSeparatedPolynomial(rng, rc.degree, rc.complexPairs, scale);
       double r[4];
       bool trusted = false;
       int n = solveByDegree(p, r, &trusted);

@@ -17,6 +17,7 @@
 namespace imagin {
 namespace {
 
+using test::randomSeparatedPolynomial;
 using test::polynomialFromRoots;
 using test::rootsAcceptable;
 using test::TestPolynomial;
@@ -130,23 +131,7 @@ TEST_P(FastIntervalRandom, TrustedAnswersAreRightAndCommon) {
   int trusted = 0, total = 0;
   for (double scale : {1e-8, 1e-4, 1.0, 1e4, 1e8}) {
     for (int trial = 0; trial < 400; ++trial) {
-      std::vector<double> real;
-      for (int i = 0; i < c.degree - 2 * c.complexPairs; ++i) {
-        double r;
-        bool separated;
-        do {
-          r = unit(rng) * scale;
-          separated = true;
-          for (double q : real) separated = separated && std::fabs(q - r) > 0.02 * scale;
-        } while (!separated);
-        real.push_back(r);
-      }
-      std::vector<std::pair<double, double>> pairs;
-      for (int i = 0; i < c.complexPairs; ++i)
-        pairs.push_back({unit(rng) * scale, (0.1 + std::fabs(unit(rng))) * scale});
-      double leading = std::ldexp(1.0 + std::fabs(unit(rng)), int(std::lround(unit(rng) * 20)));
-      if (unit(rng) < 0) leading = -leading;
-      TestPolynomial p = polynomialFromRoots(real, pairs, leading);
+      TestPolynomial p = randomSeparatedPolynomial(rng, c.degree, c.complexPairs, scale);
       double a = unit(rng) * 1.2 * scale, b = unit(rng) * 1.2 * scale;
       if (a > b) std::swap(a, b);
       double r[3], robust[3];

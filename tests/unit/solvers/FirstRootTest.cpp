@@ -19,6 +19,7 @@ namespace imagin {
 namespace {
 
 using test::inPseudoZeroSet;
+using test::randomSeparatedPolynomial;
 using test::polynomialFromRoots;
 using test::pseudoZeroRadius;
 using test::TestPolynomial;
@@ -122,23 +123,7 @@ TEST_P(FirstRootRandom, TrustedAnswersAreTheFirstRoot) {
   int trusted = 0, total = 0;
   for (double scale : {1e-8, 1e-4, 1.0, 1e4, 1e8}) {
     for (int trial = 0; trial < 400; ++trial) {
-      std::vector<double> real;
-      for (int i = 0; i < c.degree - 2 * c.complexPairs; ++i) {
-        double r;
-        bool separated;
-        do {
-          r = unit(rng) * scale;
-          separated = true;
-          for (double q : real) separated = separated && std::fabs(q - r) > 0.02 * scale;
-        } while (!separated);
-        real.push_back(r);
-      }
-      std::vector<std::pair<double, double>> pairs;
-      for (int i = 0; i < c.complexPairs; ++i)
-        pairs.push_back({unit(rng) * scale, (0.1 + std::fabs(unit(rng))) * scale});
-      double leading = std::ldexp(1.0 + std::fabs(unit(rng)), int(std::lround(unit(rng) * 20)));
-      if (unit(rng) < 0) leading = -leading;
-      TestPolynomial p = polynomialFromRoots(real, pairs, leading);
+      TestPolynomial p = randomSeparatedPolynomial(rng, c.degree, c.complexPairs, scale);
       double a = unit(rng) * 1.2 * scale, b = unit(rng) * 1.2 * scale;
       if (a > b) std::swap(a, b);
       double x = NAN, robust[4];
@@ -151,9 +136,10 @@ TEST_P(FirstRootRandom, TrustedAnswersAreTheFirstRoot) {
       int m = findRootsInInterval(p.coeffs.data(), c.degree, a, b, robust);
       ASSERT_EQ(n, m > 0 ? 1 : 0) << "scale " << scale << " trial " << trial;
       // The same root as the robust list's first, to within its pseudo-zero radius.
-      if (n == 1)
+      if (n == 1) {
         EXPECT_LE(std::fabs(x - robust[0]), 2 * pseudoZeroRadius(p.coeffs, robust[0]) + 4e-16 * std::fabs(x))
             << "scale " << scale << " trial " << trial;
+      }
     }
   }
   EXPECT_GE(trusted, total * 95 / 100) << trusted << " of " << total << " trusted";

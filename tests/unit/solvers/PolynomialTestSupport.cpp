@@ -86,6 +86,26 @@ double radius(const std::vector<double> &coeffs, double r, double scale) {
 
 } // namespace
 
+TestPolynomial randomSeparatedPolynomial(std::mt19937_64 &rng, int degree, int complexPairs, double scale) {
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::vector<double> real;
+  for (int i = 0; i < degree - 2 * complexPairs; ++i) {
+    double r;
+    bool separated;
+    do {
+      r = unit(rng) * scale;
+      separated = true;
+      for (double q : real) separated = separated && std::fabs(q - r) > 0.02 * scale;
+    } while (!separated);
+    real.push_back(r);
+  }
+  std::vector<std::pair<double, double>> pairs;
+  for (int i = 0; i < complexPairs; ++i) pairs.push_back({unit(rng) * scale, (0.1 + std::fabs(unit(rng))) * scale});
+  double leading = std::ldexp(1.0 + std::fabs(unit(rng)), int(std::lround(unit(rng) * 20)));
+  if (unit(rng) < 0) leading = -leading;
+  return polynomialFromRoots(real, pairs, leading);
+}
+
 TestPolynomial polynomialFromRoots(const std::vector<double> &realRoots,
                                    const std::vector<std::pair<double, double>> &complexPairs,
                                    double leading) {

@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,6 +33,14 @@ struct TestPolynomial {
 TestPolynomial polynomialFromRoots(const std::vector<double> &realRoots,
                                    const std::vector<std::pair<double, double>> &complexPairs,
                                    double leading = 1);
+
+// A random polynomial of `degree` with `complexPairs` complex root pairs, the
+// draw of the random tests: real roots uniform in [-scale, scale] and at least
+// 2% of the scale apart, pairs with real parts in that range and imaginary
+// parts in [0.1, 1.1) x scale, a leading coefficient of random sign and
+// magnitude 2^[-20, 20]. Draws uniform values in [-1, 1] from `rng` in a fixed
+// order (real roots, pairs, leading coefficient).
+TestPolynomial randomSeparatedPolynomial(std::mt19937_64 &rng, int degree, int complexPairs, double scale);
 
 // p(x) evaluated in double-double, then rounded (the sign is reliable far
 // below double's resolution).
