@@ -109,14 +109,7 @@ IMAGIN_AVX2 void nearestWalk(const WideBvh8 &bvh, const WideRay &r, double tMin,
       node = hit[0].ref;
       continue;
     }
-    // Farthest pushed first, so the nearest is on top.
-    for (int i = 1; i < k; ++i) {
-      wide::StackEntry e = hit[i];
-      int j = i;
-      for (; j > 0 && hit[j - 1].t < e.t; --j) hit[j] = hit[j - 1];
-      hit[j] = e;
-    }
-    for (int i = 0; i < k; ++i) stack[top++] = hit[i];
+    wide::pushNearestLast(hit, k, stack, top);
     for (;;) {
       if (top == 0) return;
       const wide::StackEntry e = stack[--top];

@@ -113,6 +113,19 @@ struct StackEntry {
   float t;          // entry distance (rounded down)
 };
 
+// Pushes the k children a node's test kept onto the stack, farthest first,
+// so that the nearest is on top (an insertion sort of at most a node's width).
+// Plain code, so the AVX2 walk (SphereSetAvx2.cpp) inlines it too.
+[[gnu::always_inline]] inline void pushNearestLast(StackEntry *hit, int k, StackEntry *stack, int &top) {
+  for (int i = 1; i < k; ++i) {
+    StackEntry e = hit[i];
+    int j = i;
+    for (; j > 0 && hit[j - 1].t < e.t; --j) hit[j] = hit[j - 1];
+    hit[j] = e;
+  }
+  for (int i = 0; i < k; ++i) stack[top++] = hit[i];
+}
+
 // Calls leaf(first, count, tMax) for the leaves whose boxes the ray enters
 // before tMax, nearest entry first; leaf may lower tMax and returns true to stop.
 template <int W, class Test, class Leaf>
@@ -143,14 +156,7 @@ void nearest(const WideTree<W> &bvh, const Test &test, double tMin, double &tMax
       node = hit[0].ref;
       continue;
     }
-    // Farthest pushed first, so the nearest is on top (insertion sort of <= W).
-    for (int i = 1; i < k; ++i) {
-      StackEntry e = hit[i];
-      int j = i;
-      for (; j > 0 && hit[j - 1].t < e.t; --j) hit[j] = hit[j - 1];
-      hit[j] = e;
-    }
-    for (int i = 0; i < k; ++i) stack[top++] = hit[i];
+    pushNearestLast(hit, k, stack, top);
     for (;;) {
       if (top == 0) return;
       const StackEntry e = stack[--top];
