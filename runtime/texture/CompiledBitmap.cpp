@@ -33,17 +33,27 @@ const imagin::BitmapImage *compiledBitmapImage(const char *file) {
   return it->second.image;
 }
 
+// The picture of `file` and the stencil of the point (x, y) on it; null
+// where there is no usable picture or the point lies outside it.
+const imagin::BitmapImage *stencilAt(const char *file, double x, double y, double resolution, int32_t mosaic,
+                                     int32_t interpolation, imagin::BitmapStencil &s) {
+  using namespace imagin;
+  if (!file) return nullptr;
+  const BitmapImage *image = compiledBitmapImage(file);
+  if (!image) return nullptr;
+  s = bitmapStencil(*image, x, y, resolution, mosaic != 0, static_cast<Interpolation>(interpolation));
+  return s.inside ? image : nullptr;
+}
+
 } // namespace
 
 extern "C" double img_texture_bitmap(const char *file, double x, double y, double resolution, int32_t mosaic,
                                      int32_t interpolation, double rgb[3]) {
   using namespace imagin;
   rgb[0] = rgb[1] = rgb[2] = 0;
-  if (!file) return 0;
-  const BitmapImage *image = compiledBitmapImage(file);
+  BitmapStencil s;
+  const BitmapImage *image = stencilAt(file, x, y, resolution, mosaic, interpolation, s);
   if (!image) return 0;
-  BitmapStencil s = bitmapStencil(*image, x, y, resolution, mosaic != 0, static_cast<Interpolation>(interpolation));
-  if (!s.inside) return 0;
   double coverage = 0;
   Color c = bitmapColor(*image, s, &coverage);
   rgb[0] = c.x;
@@ -56,11 +66,9 @@ extern "C" int32_t img_bumps_bitmap(const char *file, double x, double y, double
                                     int32_t interpolation, double out[3]) {
   using namespace imagin;
   out[0] = out[1] = out[2] = 0;
-  if (!file) return 0;
-  const BitmapImage *image = compiledBitmapImage(file);
+  BitmapStencil s;
+  const BitmapImage *image = stencilAt(file, x, y, resolution, mosaic, interpolation, s);
   if (!image) return 0;
-  BitmapStencil s = bitmapStencil(*image, x, y, resolution, mosaic != 0, static_cast<Interpolation>(interpolation));
-  if (!s.inside) return 0;
   double gradient[2];
   out[0] = bitmapGrayLevel(*image, s, gradient);
   out[1] = gradient[0];
