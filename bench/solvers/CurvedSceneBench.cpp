@@ -7,6 +7,7 @@
 // The per-intersection figures are solvers_bench's; this is the scene view.
 //
 // Usage: curved_scene_bench [rounds] [width]   (default 5 rounds, 320 x 240)
+#include "BezierBlob.h"
 #include "runtime/render/Renderer.h"
 #include "runtime/scene/Scene.h"
 
@@ -51,16 +52,7 @@ Object prism(bool sturm) {
   Object o{};
   o.kind = Object::Kind::Prism;
   o.points = {{0, 0, 0}, {0, 0, 0.8}};
-  const double pts[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
-  for (int i = 0; i < 4; ++i) {
-    Curve2D c{};
-    c.kind = Curve2D::Kind::Bezier;
-    const double *a = pts[i], *b = pts[(i + 1) % 4];
-    c.x[0] = a[0], c.y[0] = a[1], c.x[3] = b[0], c.y[3] = b[1];
-    c.x[1] = a[0] - 0.55 * a[1], c.y[1] = a[1] + 0.55 * a[0];
-    c.x[2] = b[0] + 0.55 * b[1], c.y[2] = b[1] - 0.55 * b[0];
-    o.curves.push_back(c);
-  }
+  o.curves = bezierBlob();
   o.conicFactor = 0.5;
   o.sturm = sturm;
   return o;

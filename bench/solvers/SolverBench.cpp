@@ -10,6 +10,7 @@
 // Usage: solvers_bench [repetitions [shapes]]   (default 200 passes over 4096
 // inputs, a quarter of that over the shapes' rays; `shapes`: only the
 // per-shape figures)
+#include "BezierBlob.h"
 #include "runtime/solvers/ClosedForm.h"
 #include "runtime/solvers/IntervalRoots.h"
 #include "runtime/solvers/RootSolver.h"
@@ -318,17 +319,7 @@ void benchShapes(int reps) {
     std::snprintf(name, sizeof name, "torus r/R=%g", ratio);
     benchShape(name, off, on, rays, reps, ratio < 0.1 ? &manyRays : nullptr);
   }
-  std::vector<Curve2D> blob;
-  const double pts[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
-  for (int i = 0; i < 4; ++i) {
-    Curve2D c{};
-    c.kind = Curve2D::Kind::Bezier;
-    const double *a = pts[i], *b = pts[(i + 1) % 4];
-    c.x[0] = a[0], c.y[0] = a[1], c.x[3] = b[0], c.y[3] = b[1];
-    c.x[1] = a[0] - 0.55 * a[1], c.y[1] = a[1] + 0.55 * a[0];
-    c.x[2] = b[0] + 0.55 * b[1], c.y[2] = b[1] - 0.55 * b[0];
-    blob.push_back(c);
-  }
+  const std::vector<Curve2D> blob = bezierBlob();
   PrismShape pOff({0, 0, -0.5}, {0, 0, 0.5}, blob, 0.5, true, false), pOn({0, 0, -0.5}, {0, 0, 0.5}, blob, 0.5, true, true);
   benchShape("prism (bezier, conic 0.5)", pOff, pOn, rays, reps);
   // Surface of revolution: the reference's example profile, and one whose
