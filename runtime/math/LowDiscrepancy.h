@@ -67,8 +67,8 @@ inline uint32_t sobolDim1Reversed(uint32_t i) {
   return i;
 }
 
-// The unscrambled Sobol' points of index i, dimensions 0 and 1, as 32-bit fixed point.
-inline uint32_t sobolDim0(uint32_t i) { return reverseBits32(i); }
+// The unscrambled Sobol' point of index i in dimension 1, as 32-bit fixed
+// point (dimension 0 is reverseBits32(i)).
 inline uint32_t sobolDim1(uint32_t i) { return reverseBits32(sobolDim1Reversed(i)); }
 
 // Sample `index` of the 2D dimension pair identified by `scrambleSeed`
@@ -76,7 +76,7 @@ inline uint32_t sobolDim1(uint32_t i) { return reverseBits32(sobolDim1Reversed(i
 inline Sample2 sampleOwenSobol2(uint32_t index, uint32_t scrambleSeed) {
   // Shuffle the order of the points (an Owen scramble of the index keeps every
   // power-of-two prefix a union of stratified blocks), then scramble each axis.
-  // owenScramble(sobolDim0(i)) = reverse(hash(i)) and owenScramble(sobolDim1(i))
+  // owenScramble(reverseBits32(i)) (dimension 0) = reverse(hash(i)) and owenScramble(sobolDim1(i))
   // = reverse(hash(sobolDim1Reversed(i))): the reversals in between cancel.
   uint32_t i = owenScramble(index, hash32(scrambleSeed, 0x5bd1e995u));
   uint32_t x = reverseBits32(owenHashReversed(i, hash32(scrambleSeed, 1)));
