@@ -71,18 +71,34 @@ inline uint32_t sobolDim1Reversed(uint32_t i) {
 // point (dimension 0 is reverseBits32(i)).
 inline uint32_t sobolDim1(uint32_t i) { return reverseBits32(sobolDim1Reversed(i)); }
 
-// Sample `index` of the 2D dimension pair identified by `scrambleSeed`
-// (a hash of seed, pixel and pair). In [0, 1)^2.
-inline Sample2 sampleOwenSobol2(uint32_t index, uint32_t scrambleSeed) {
+// The three scramble seeds of one 2D dimension pair (index shuffle, x axis,
+// y axis), hashed from the pair's `scrambleSeed`. They depend on the pair
+// only, not on the sample index, so a pixel's samples can share them.
+struct OwenSobolScramble {
+  uint32_t index, x, y;
+};
+
+inline OwenSobolScramble owenSobolScramble(uint32_t scrambleSeed) {
+  return {hash32(scrambleSeed, 0x5bd1e995u), hash32(scrambleSeed, 1), hash32(scrambleSeed, 2)};
+}
+
+// Sample `index` of the 2D dimension pair whose seeds are `s`. In [0, 1)^2.
+inline Sample2 sampleOwenSobol2(uint32_t index, const OwenSobolScramble &s) {
   // Shuffle the order of the points (an Owen scramble of the index keeps every
   // power-of-two prefix a union of stratified blocks), then scramble each axis.
   // owenScramble(reverseBits32(i)) (dimension 0) = reverse(hash(i)) and owenScramble(sobolDim1(i))
   // = reverse(hash(sobolDim1Reversed(i))): the reversals in between cancel.
-  uint32_t i = owenScramble(index, hash32(scrambleSeed, 0x5bd1e995u));
-  uint32_t x = reverseBits32(owenHashReversed(i, hash32(scrambleSeed, 1)));
-  uint32_t y = reverseBits32(owenHashReversed(sobolDim1Reversed(i), hash32(scrambleSeed, 2)));
+  uint32_t i = owenScramble(index, s.index);
+  uint32_t x = reverseBits32(owenHashReversed(i, s.x));
+  uint32_t y = reverseBits32(owenHashReversed(sobolDim1Reversed(i), s.y));
   constexpr double k = 1.0 / 4294967296.0;
   return {x * k, y * k};
+}
+
+// Sample `index` of the 2D dimension pair identified by `scrambleSeed`
+// (a hash of seed, pixel and pair). In [0, 1)^2.
+inline Sample2 sampleOwenSobol2(uint32_t index, uint32_t scrambleSeed) {
+  return sampleOwenSobol2(index, owenSobolScramble(scrambleSeed));
 }
 
 } // namespace imagin
