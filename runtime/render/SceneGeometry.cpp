@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace imagin {
 
@@ -18,11 +19,78 @@ Leaf::Leaf(const Object &o)
     : object(&o), worldFromObject(o.worldFromObject), material(o.hasMaterial ? o.material : kDefaultMaterial),
       identity(o.worldFromObject.isIdentity()), castsShadows(o.shadows) {}
 
+// The default clipped query: the full list, filtered.
+void GeoNode::spansIn(const Ray &ray, double lo, double hi, SpanStack &out) const {
+  SpanList all;
+  spans(ray, all);
+  for (const Span &s : all)
+    if (spanTouches(s, lo, hi)) out.push(s);
+}
+
 namespace {
+
+// Per thread: the scratch every CSG query of the thread builds its span lists in.
+SpanStack &scratchSpans() {
+  thread_local SpanStack stack;
+  return stack;
+}
 
 void sortCrossings(CrossingList &list) {
   std::sort(list.begin(), list.end(), [](const SceneHit &a, const SceneHit &b) { return a.t < b.t; });
 }
+
+// An operand of a CSG node or group with the box a ray must meet to reach
+// it. The box is the operand's world bounds widened far beyond the rounding
+// error of any crossing computed inside it (1e-7 of its size and position,
+// where a grazing root is off by about 1e-8 of the radius), so a segment that
+// misses it has no crossing there, exactly as the full computation would find.
+struct Operand {
+  const GeoNode *node = nullptr;
+  Bounds3 reach = Bounds3::infinite();
+  bool test = false;   // false: the box could not reject more than the parent's own
+
+  Operand() = default;
+  Operand(const GeoNode *n, const Bounds3 *parentBounds) : node(n) {
+    const Bounds3 &b = n->bounds;
+    if (!b.bounded()) return;
+    Vec3 e = b.extent();
+    double size = maxComponent(e);
+    for (int i = 0; i < 3; ++i) size += std::fmax(std::fabs(b.lo[i]), std::fabs(b.hi[i]));
+    double pad = 1e-7 * size;
+    reach = {b.lo - Vec3{pad, pad, pad}, b.hi + Vec3{pad, pad, pad}};
+    // An operand whose box holds its parent's is met by any segment that reaches the parent.
+    test = !(parentBounds && b.lo.x <= parentBounds->lo.x && b.lo.y <= parentBounds->lo.y &&
+             b.lo.z <= parentBounds->lo.z && b.hi.x >= parentBounds->hi.x && b.hi.y >= parentBounds->hi.y &&
+             b.hi.z >= parentBounds->hi.z);
+  }
+};
+
+// The reciprocal direction of a ray, computed on first use.
+class LazyInvDir {
+public:
+  explicit LazyInvDir(const Ray &ray) : ray_(ray) {}
+  Vec3 get() {
+    if (!have_) {
+      inv_ = {1 / ray_.dir.x, 1 / ray_.dir.y, 1 / ray_.dir.z};
+      have_ = true;
+    }
+    return inv_;
+  }
+
+private:
+  const Ray &ray_;
+  Vec3 inv_;
+  bool have_ = false;
+};
+
+// Whether the segment [lo, hi] of the ray can reach the operand.
+bool reaches(const Operand &op, const Ray &ray, LazyInvDir &inv, double lo, double hi) {
+  if (!op.test) return true;
+  double t0, t1;
+  return rayBoxInterval(op.reach, ray, inv.get(), lo, hi, t0, t1);
+}
+
+constexpr double kWholeLine = std::numeric_limits<double>::infinity();
 
 class LeafNode final : public GeoNode {
 public:
@@ -36,8 +104,24 @@ public:
   void spans(const Ray &ray, SpanList &out) const override {
     IntervalList iv;
     leaf_->shape->intervals(leaf_->toObject(ray), iv);
-    for (const Interval &i : iv)
-      out.push_back({{i.enter.t, leaf_, i.enter, false}, {i.leave.t, leaf_, i.leave, false}});
+    for (const Interval &i : iv) out.push_back(span(i));
+  }
+  void spansIn(const Ray &ray, double lo, double hi, SpanStack &out) const override {
+    Ray r = leaf_->toObject(ray);
+    Interval one;
+    int n = leaf_->shape->convexInterval(r, one);
+    if (n == 1) {
+      Span s = span(one);
+      if (spanTouches(s, lo, hi)) out.push(s);
+      return;
+    }
+    if (n == 0) return;
+    IntervalList iv;
+    leaf_->shape->intervals(r, iv);
+    for (const Interval &i : iv) {
+      Span s = span(i);
+      if (spanTouches(s, lo, hi)) out.push(s);
+    }
   }
   void crossings(const Ray &ray, CrossingList &out) const override {
     HitList hl;
@@ -50,52 +134,67 @@ public:
   const Leaf *leaf() const { return leaf_; }
 
 private:
+  Span span(const Interval &i) const { return {{i.enter.t, leaf_, i.enter, false}, {i.leave.t, leaf_, i.leave, false}}; }
   const Leaf *leaf_;
 };
+
+// Pushes a node's spans of the whole line, then moves them into a list.
+void wholeLineSpans(const GeoNode &node, const Ray &ray, SpanList &out) {
+  SpanStack &stack = scratchSpans();
+  size_t base = stack.size();
+  node.spansIn(ray, -kWholeLine, kWholeLine, stack);
+  for (size_t i = base; i < stack.size(); ++i) out.push_back(stack[i]);
+  stack.truncate(base);
+}
 
 // A composite used as a CSG operand: the union of its children.
 class GroupNode final : public GeoNode {
 public:
-  explicit GroupNode(std::vector<const GeoNode *> children) : children_(std::move(children)) {}
+  GroupNode(const std::vector<const GeoNode *> &children, const Bounds3 &bounds) {
+    for (const GeoNode *c : children) children_.emplace_back(c, &bounds);
+  }
   bool intersect(const Ray &ray, double tMin, double tMax, SceneHit &hit) const override {
     bool found = false;
-    for (const GeoNode *c : children_) {
-      if (c->intersect(ray, tMin, tMax, hit)) {
+    for (const Operand &c : children_) {
+      if (c.node->intersect(ray, tMin, tMax, hit)) {
         tMax = hit.t;
         found = true;
       }
     }
     return found;
   }
-  void spans(const Ray &ray, SpanList &out) const override {
-    SpanList acc, child, merged;
-    for (const GeoNode *c : children_) {
-      child.clear();
-      c->spans(ray, child);
-      combineSpans(acc, child, SpanOp::Union, merged);
-      acc = merged;
+  void spans(const Ray &ray, SpanList &out) const override { wholeLineSpans(*this, ray, out); }
+  void spansIn(const Ray &ray, double lo, double hi, SpanStack &out) const override {
+    // The union so far at [base, ...), each child's list pushed above and merged in.
+    const size_t base = out.size();
+    LazyInvDir inv(ray);
+    for (const Operand &c : children_) {
+      if (!reaches(c, ray, inv, lo, hi)) continue;
+      size_t child = out.size();
+      c.node->spansIn(ray, lo, hi, out);
+      combineOnStack(out, base, child, SpanOp::Union, lo, hi);
     }
-    for (const Span &s : acc) out.push_back(s);
   }
   void crossings(const Ray &ray, CrossingList &out) const override {
     CrossingList all;
-    for (const GeoNode *c : children_) c->crossings(ray, all);
+    for (const Operand &c : children_) c.node->crossings(ray, all);
     sortCrossings(all);
     for (const SceneHit &h : all) out.push_back(h);
   }
   bool inside(Vec3 p) const override {
-    for (const GeoNode *c : children_)
-      if (c->inside(p)) return true;
+    for (const Operand &c : children_)
+      if (c.node->inside(p)) return true;
     return false;
   }
 
 private:
-  std::vector<const GeoNode *> children_;
+  std::vector<Operand> children_;
 };
 
 class CsgNode final : public GeoNode {
 public:
-  CsgNode(Object::Kind kind, const GeoNode *a, const GeoNode *b) : kind_(kind), a_(a), b_(b) {}
+  CsgNode(Object::Kind kind, const GeoNode *a, const GeoNode *b, const Bounds3 &bounds)
+      : kind_(kind), a_(a, &bounds), b_(b, &bounds) {}
 
   bool intersect(const Ray &ray, double tMin, double tMax, SceneHit &hit) const override {
     if (kind_ == Object::Kind::Cut) {
@@ -109,56 +208,69 @@ public:
       }
       return false;
     }
-    SpanList s;
-    spans(ray, s);
-    for (const Span &sp : s) {
+    // The first boundary in range of the clipped list is the full list's.
+    SpanStack &stack = scratchSpans();
+    const size_t base = stack.size();
+    spansIn(ray, tMin, tMax, stack);
+    bool found = false;
+    for (size_t i = base; i < stack.size() && !found; ++i) {
+      const Span &sp = stack[i];
       for (const SceneHit *h : {&sp.enter, &sp.leave}) {
         if (h->leaf && h->t > tMin && h->t < tMax) {
           hit = *h;
-          return true;
+          found = true;
+          break;
         }
       }
       if (sp.enter.t >= tMax) break;
     }
-    return false;
+    stack.truncate(base);
+    return found;
   }
 
-  void spans(const Ray &ray, SpanList &out) const override {
+  void spans(const Ray &ray, SpanList &out) const override { wholeLineSpans(*this, ray, out); }
+
+  void spansIn(const Ray &ray, double lo, double hi, SpanStack &out) const override {
     if (kind_ == Object::Kind::Cut) return;   // a surface, not a solid (NOTES.md)
-    SpanList sa, sb, r;
-    a_->spans(ray, sa);
-    if (sa.empty() && kind_ != Object::Kind::Merge) return;
-    b_->spans(ray, sb);
-    combineSpans(sa, sb, op(), r);
-    for (const Span &s : r) out.push_back(s);
+    LazyInvDir inv(ray);
+    const size_t aBegin = out.size();
+    if (reaches(a_, ray, inv, lo, hi)) a_.node->spansIn(ray, lo, hi, out);
+    const size_t bBegin = out.size();
+    // Nothing of A in range: an intersection or difference has nothing there either.
+    if (bBegin == aBegin && kind_ != Object::Kind::Merge) return;
+    if (reaches(b_, ray, inv, lo, hi)) b_.node->spansIn(ray, lo, hi, out);
+    combineOnStack(out, aBegin, bBegin, op(), lo, hi);
   }
 
   void crossings(const Ray &ray, CrossingList &out) const override {
     if (kind_ == Object::Kind::Cut) {
       // The first operand's surface where it is not inside the second.
       CrossingList ca;
-      a_->crossings(ray, ca);
+      a_.node->crossings(ray, ca);
       if (ca.empty()) return;
       SpanList sb;
-      b_->spans(ray, sb);
+      b_.node->spans(ray, sb);
       for (const SceneHit &h : ca)
         if (!insideSpans(sb, h.t)) out.push_back(h);
       return;
     }
-    SpanList s;
-    spans(ray, s);
-    for (const Span &sp : s) {
+    SpanStack &stack = scratchSpans();
+    const size_t base = stack.size();
+    spansIn(ray, -kWholeLine, kWholeLine, stack);
+    for (size_t i = base; i < stack.size(); ++i) {
+      const Span &sp = stack[i];
       if (sp.enter.leaf) out.push_back(sp.enter);
       if (sp.leave.leaf) out.push_back(sp.leave);
     }
+    stack.truncate(base);
   }
 
   bool inside(Vec3 p) const override {
     switch (kind_) {
-    case Object::Kind::Merge: return a_->inside(p) || b_->inside(p);
-    case Object::Kind::Intersection: return a_->inside(p) && b_->inside(p);
+    case Object::Kind::Merge: return a_.node->inside(p) || b_.node->inside(p);
+    case Object::Kind::Intersection: return a_.node->inside(p) && b_.node->inside(p);
     case Object::Kind::Difference:
-    case Object::Kind::Extraction: return a_->inside(p) && !b_->inside(p);
+    case Object::Kind::Extraction: return a_.node->inside(p) && !b_.node->inside(p);
     default: return false;
     }
   }
@@ -172,7 +284,7 @@ private:
     }
   }
   Object::Kind kind_;
-  const GeoNode *a_, *b_;
+  Operand a_, b_;
 };
 
 bool isCsg(Object::Kind k) {
@@ -205,7 +317,7 @@ GeoNode *SceneGeometry::buildNode(const Object &o, const Warn &warn) {
     }
     if (children.empty()) return nullptr;
     if (children.size() == 1) return const_cast<GeoNode *>(children[0]);
-    auto node = std::make_unique<GroupNode>(std::move(children));
+    auto node = std::make_unique<GroupNode>(children, b);
     node->bounds = b;
     node->absorbing = absorbing;
     node->opaque = opaque;
@@ -235,7 +347,7 @@ GeoNode *SceneGeometry::buildNode(const Object &o, const Warn &warn) {
     default: bounds = a->bounds; break;
     }
     if (bounds.empty()) return nullptr;   // an intersection of disjoint solids
-    auto node = std::make_unique<CsgNode>(o.kind, a, b);
+    auto node = std::make_unique<CsgNode>(o.kind, a, b, bounds);
     node->bounds = bounds;
     node->absorbing = a->absorbing || b->absorbing;
     node->opaque = a->opaque && b->opaque;

@@ -20,6 +20,8 @@
 
 namespace imagin {
 
+class SpanStack;   // SpanAlgebra.h
+
 // A primitive instance. It refers to its Object's transform and material
 // rather than copying them: scenes of 10^6 objects keep a small footprint.
 struct Leaf {
@@ -54,6 +56,12 @@ public:
   virtual void spans(const Ray &ray, SpanList &out) const = 0;
   // Every crossing of the surface, sorted by t.
   virtual void crossings(const Ray &ray, CrossingList &out) const = 0;
+  // Solids: the intervals of spans() that touch [lo, hi], pushed on `out`
+  // (whose spans below its size on entry are left alone). Every boundary with
+  // lo <= t <= hi is the one spans() lists, in the same order; boundaries
+  // outside may differ or be missing (SpanAlgebra.h, clipped lists). The
+  // default filters spans().
+  virtual void spansIn(const Ray &ray, double lo, double hi, SpanStack &out) const;
   virtual bool inside(Vec3 p) const = 0;
 
   Bounds3 bounds;                   // world space
@@ -158,6 +166,11 @@ public:
   const std::vector<std::unique_ptr<Leaf>> &ownLeaves() const { return leaves_; }
   const Bvh &bvh() const { return bvh_; }
   size_t topLevelCount() const { return bounded_.size() + unbounded_.size(); }
+  // The i-th top-level node (i < topLevelCount()): the bounded ones, then the
+  // unbounded ones. For tests of the node queries.
+  const GeoNode &topLevelNode(size_t i) const {
+    return i < bounded_.size() ? *bounded_[i] : *unbounded_[i - bounded_.size()];
+  }
 
 private:
   // keepRanges: fill objectLeaves_ (8 bytes an object, so only when asked).

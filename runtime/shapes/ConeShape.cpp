@@ -35,7 +35,7 @@ Bounds3 ConeShape::bounds() const {
   return b;
 }
 
-void ConeShape::allCrossings(const Ray &ray, HitList &out) const {
+template <class Emit> void ConeShape::forEachCrossing(const Ray &ray, Emit emit) const {
   Vec3 o = frame_.toLocal(ray.origin - base_);
   Vec3 d = frame_.toLocal(ray.dir);
   double s = slope_;
@@ -56,7 +56,7 @@ void ConeShape::allCrossings(const Ray &ray, HitList &out) const {
   for (int i = 0; i < n; ++i) {
     double t = i == 0 ? t0 : t1;
     double z = o.z + t * d.z;
-    if (z >= 0 && z <= h_ && radiusAt(z) >= 0) out.push_back({t, 0, kSide});
+    if (z >= 0 && z <= h_ && radiusAt(z) >= 0) emit(Hit{t, 0, kSide});
   }
   if (closed_ && d.z != 0) {
     for (int k = 0; k < 2; ++k) {
@@ -64,42 +64,50 @@ void ConeShape::allCrossings(const Ray &ray, HitList &out) const {
       if (!(rc > 0)) continue;
       double t = (zc - o.z) / d.z;
       double x = o.x + t * d.x, y = o.y + t * d.y;
-      if (x * x + y * y <= rc * rc) out.push_back({t, 1, k == 0 ? kBaseCap : kTopCap});
+      if (x * x + y * y <= rc * rc) emit(Hit{t, 1, k == 0 ? kBaseCap : kTopCap});
     }
   }
 }
 
 bool ConeShape::intersect(const Ray &ray, double tMin, double tMax, Hit &hit) const {
-  HitList all;
-  allCrossings(ray, all);
   bool found = false;
-  for (const Hit &h : all) {
+  forEachCrossing(ray, [&](const Hit &h) {
     if (h.t > tMin && h.t < tMax) {
       tMax = h.t;
       hit = h;
       found = true;
     }
-  }
+  });
   return found;
 }
 
 void ConeShape::intervals(const Ray &ray, IntervalList &out) const {
-  if (!closed_) return;
-  HitList all;
-  allCrossings(ray, all);
-  if (all.size() < 2) return;
-  // The solid is convex: the line is inside between its first and last crossing.
-  Hit first = all[0], last = all[0];
-  for (const Hit &h : all) {
+  Interval i;
+  if (convexInterval(ray, i) == 1) out.push_back(i);
+}
+
+int ConeShape::convexInterval(const Ray &ray, Interval &out) const {
+  if (!closed_) return 0;
+  // The solid is convex: the line is inside between its first and last
+  // crossing (the earliest listed of equal ones).
+  int count = 0;
+  Hit first, last;
+  forEachCrossing(ray, [&](const Hit &h) {
+    if (count++ == 0) {
+      first = last = h;
+      return;
+    }
     if (h.t < first.t) first = h;
     if (h.t > last.t) last = h;
-  }
-  if (first.t < last.t) out.push_back({first, last});
+  });
+  if (count < 2 || !(first.t < last.t)) return 0;
+  out = {first, last};
+  return 1;
 }
 
 void ConeShape::crossings(const Ray &ray, HitList &out) const {
   HitList all;
-  allCrossings(ray, all);
+  forEachCrossing(ray, [&](const Hit &h) { all.push_back(h); });
   std::sort(all.begin(), all.end(), [](const Hit &a, const Hit &b) { return a.t < b.t; });
   for (const Hit &h : all) out.push_back(h);
 }

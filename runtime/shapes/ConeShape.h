@@ -16,6 +16,7 @@ public:
   bool isSolid() const override { return closed_; }
   bool intersect(const Ray &ray, double tMin, double tMax, Hit &hit) const override;
   void intervals(const Ray &ray, IntervalList &out) const override;
+  int convexInterval(const Ray &ray, Interval &out) const override;
   void crossings(const Ray &ray, HitList &out) const override;
   bool inside(Vec3 p) const override;
   SurfacePoint surface(Vec3 p, const Hit &hit) const override;
@@ -26,8 +27,10 @@ public:
 
 private:
   double radiusAt(double z) const { return r0_ + slope_ * z; }
-  // Every crossing of the line, unsorted.
-  void allCrossings(const Ray &ray, HitList &out) const;
+  // Every crossing of the line, unsorted: emit(hit) for the side's roots,
+  // then the base disk's, then the top disk's (the queries below rely on
+  // this order only to break ties as a list of them would).
+  template <class Emit> void forEachCrossing(const Ray &ray, Emit emit) const;
 
   Vec3 base_;
   Frame frame_;        // z along base -> cap

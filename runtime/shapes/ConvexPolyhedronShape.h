@@ -20,6 +20,7 @@ public:
   bool isSolid() const override { return true; }
   bool intersect(const Ray &ray, double tMin, double tMax, Hit &hit) const override;
   void intervals(const Ray &ray, IntervalList &out) const override;
+  int convexInterval(const Ray &ray, Interval &out) const override { return clip(ray, out.enter, out.leave) ? 1 : 0; }
   bool inside(Vec3 p) const override;
   SurfacePoint surface(Vec3 p, const Hit &hit) const override;
   bool tangents(Vec3 p, const Hit &hit, Vec3 &dPdu, Vec3 &dPdv) const override;

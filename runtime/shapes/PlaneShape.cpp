@@ -19,15 +19,22 @@ bool PlaneShape::intersect(const Ray &ray, double tMin, double tMax, Hit &hit) c
 }
 
 void PlaneShape::intervals(const Ray &ray, IntervalList &out) const {
+  Interval i;
+  if (convexInterval(ray, i) == 1) out.push_back(i);
+}
+
+int PlaneShape::convexInterval(const Ray &ray, Interval &out) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   double denom = dot(frame_.z, ray.dir);
   if (denom == 0) {
-    if (inside(ray.origin)) out.push_back({{-kInf, 0, 0}, {kInf, 0, 0}});
-    return;
+    if (!inside(ray.origin)) return 0;
+    out = {{-kInf, 0, 0}, {kInf, 0, 0}};
+    return 1;
   }
   double t = dot(frame_.z, p0_ - ray.origin) / denom;
-  if (denom < 0) out.push_back({{t, 0, 0}, {kInf, 0, 0}});
-  else out.push_back({{-kInf, 0, 0}, {t, 0, 0}});
+  if (denom < 0) out = {{t, 0, 0}, {kInf, 0, 0}};
+  else out = {{-kInf, 0, 0}, {t, 0, 0}};
+  return 1;
 }
 
 void PlaneShape::crossings(const Ray &ray, HitList &out) const {

@@ -14,6 +14,7 @@ public:
   bool isSolid() const override { return false; }
   bool intersect(const Ray &ray, double tMin, double tMax, Hit &hit) const override;
   void intervals(const Ray &ray, IntervalList &out) const override;
+  int convexInterval(const Ray &ray, Interval &out) const override;   // the half-space
   void crossings(const Ray &ray, HitList &out) const override;
   bool inside(Vec3 p) const override { return dot(p - p0_, frame_.z) < 0; }
   SurfacePoint surface(Vec3 p, const Hit &hit) const override;

@@ -27,6 +27,8 @@
 //   tangents()   optional: dP/du and dP/dv there (surface bumps need them).
 //   onSurface()  optional: the crossing point o + t d moved exactly onto the
 //                surface (planar faces project it onto their plane).
+//   convexInterval()  optional, convex solids: intervals()'s one interval
+//                without a list.
 // A Hit's `face` is private to the shape: it remembers which face or patch was
 // crossed so that surface() need not find it again.
 //
@@ -82,6 +84,12 @@ public:
   // speckles. Shapes with planar faces put the point back onto the face's
   // plane (exactly, for an axis-aligned face); the default leaves it.
   virtual Vec3 onSurface(Vec3 p, const Hit &hit) const { return p; }
+  // Convex solids, whose line is inside over one interval at most: that
+  // interval, exactly as intervals() lists it, without building a list (CSG
+  // asks it for every operand a ray meets). Returns 1 with `out` set, 0 when
+  // intervals() lists nothing, -1 when the shape does not provide it (then
+  // ask intervals()).
+  virtual int convexInterval(const Ray &ray, Interval &out) const { return -1; }
 };
 
 // p moved along the unit normal n onto the plane n . x = offset. For a normal

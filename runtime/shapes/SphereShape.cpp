@@ -44,8 +44,15 @@ bool SphereShape::intersect(const Ray &ray, double tMin, double tMax, Hit &hit) 
 }
 
 void SphereShape::intervals(const Ray &ray, IntervalList &out) const {
+  Interval i;
+  if (convexInterval(ray, i) == 1) out.push_back(i);
+}
+
+int SphereShape::convexInterval(const Ray &ray, Interval &out) const {
   double t0, t1;
-  if (roots(ray, t0, t1) && t0 < t1) out.push_back({{t0, 0, 0}, {t1, 0, 0}});
+  if (!roots(ray, t0, t1) || !(t0 < t1)) return 0;
+  out = {{t0, 0, 0}, {t1, 0, 0}};
+  return 1;
 }
 
 bool SphereShape::inside(Vec3 p) const {
