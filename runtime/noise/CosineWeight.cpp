@@ -9,6 +9,10 @@
 // can change them.
 #include "runtime/noise/CosineWeight.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace {
 
 // a_n, n = 1 … 10.
@@ -53,3 +57,59 @@ extern "C" double img_cosine_weight_derivative(double t) {
   double r = t <= 0.5 ? t : 1 - t;
   return r * series(kB, r * r);
 }
+
+namespace imagin {
+
+#if defined(__SSE2__)
+namespace {
+// Two lanes of SSE2 (baseline x86-64), each rounding as the scalar code does:
+// separate multiply and add, the same operands in the same order.
+struct Weights2 {
+  __m128d s, ds;
+};
+
+__attribute__((always_inline)) inline __m128d series2(const double (&c)[10], __m128d u) {
+  __m128d acc = _mm_set1_pd(c[9]);
+  for (int n = 8; n >= 0; --n) acc = _mm_add_pd(_mm_set1_pd(c[n]), _mm_mul_pd(u, acc));
+  return acc;
+}
+
+__m128d select2(__m128d mask, __m128d a, __m128d b) {
+  return _mm_or_pd(_mm_and_pd(mask, a), _mm_andnot_pd(mask, b));
+}
+
+__attribute__((always_inline)) inline Weights2 weights2(__m128d t, bool derivative) {
+  const __m128d one = _mm_set1_pd(1.0);
+  // clampUnit: maxpd returns its second operand when the first is NaN or not
+  // greater, so NaN and t <= 0 give +0; then minpd caps at 1.
+  __m128d x = _mm_min_pd(_mm_max_pd(t, _mm_setzero_pd()), one);
+  __m128d low = _mm_cmple_pd(x, _mm_set1_pd(0.5));
+  __m128d r = select2(low, x, _mm_sub_pd(one, x));   // 1 - x is exact for x in [1/2, 1]
+  __m128d u = _mm_mul_pd(r, r);
+  __m128d p = _mm_mul_pd(u, series2(kA, u));
+  Weights2 w;
+  w.s = select2(low, p, _mm_sub_pd(one, p));
+  w.ds = derivative ? _mm_mul_pd(r, series2(kB, u)) : _mm_setzero_pd();
+  return w;
+}
+} // namespace
+
+void cosineWeights4(const double t[4], double s[4], double ds[4]) {
+  Weights2 a = weights2(_mm_loadu_pd(t), ds != nullptr), b = weights2(_mm_loadu_pd(t + 2), ds != nullptr);
+  _mm_storeu_pd(s, a.s);
+  _mm_storeu_pd(s + 2, b.s);
+  if (ds) {
+    _mm_storeu_pd(ds, a.ds);
+    _mm_storeu_pd(ds + 2, b.ds);
+  }
+}
+#else
+void cosineWeights4(const double t[4], double s[4], double ds[4]) {
+  for (int i = 0; i < 4; ++i) {
+    s[i] = img_cosine_weight(t[i]);
+    if (ds) ds[i] = img_cosine_weight_derivative(t[i]);
+  }
+}
+#endif
+
+} // namespace imagin

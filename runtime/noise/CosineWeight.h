@@ -18,4 +18,13 @@ double img_cosine_weight_derivative(double t);
 
 #ifdef __cplusplus
 }
+
+namespace imagin {
+// s(t[i]) for four values at once, and when ds is not null ds/dt: lane for
+// lane the very operations of img_cosine_weight and its derivative (same
+// clamp, same Horner order, no fused multiply-add), so the same bits. Noise
+// takes its three axes' weights from one call: the three Horner chains
+// (ten dependent multiply-adds each) then run side by side.
+void cosineWeights4(const double t[4], double s[4], double ds[4]);
+} // namespace imagin
 #endif

@@ -44,18 +44,6 @@ bool splitAxis(double X, Axis &axis) {
   return true;
 }
 
-// The weight s(t) of the upper lattice value along one axis and, when
-// wanted, ds/dt.
-void axisWeight(double t, bool cosine, bool derivative, double &s, double &ds) {
-  if (cosine) {
-    s = img_cosine_weight(t);
-    ds = derivative ? img_cosine_weight_derivative(t) : 0;
-  } else {
-    s = t;
-    ds = 1;
-  }
-}
-
 // Blur: the binomial (1/4, 1/2, 1/4) average of three neighbours, written so
 // that only the two additions round.
 double blur3(double a, double b, double c) { return ((a + c) + 2 * b) * 0.25; }
@@ -130,11 +118,19 @@ extern "C" double img_noise_octave(double X, double Y, double Z, uint32_t octave
         for (int a = 0; a < 2; ++a) v[c][b][a] = blur3(sxy[c][b][a], sxy[c + 1][b][a], sxy[c + 2][b][a]);
   }
 
-  bool cosine = interpolation == IMG_NOISE_COSINE;
+  // The weights s(t) of the upper lattice values along each axis and ds/dt.
   double sX, dsX, sY, dsY, sZ, dsZ;
-  axisWeight(ax.t, cosine, grad != nullptr, sX, dsX);
-  axisWeight(ay.t, cosine, grad != nullptr, sY, dsY);
-  axisWeight(az.t, cosine, grad != nullptr, sZ, dsZ);
+  if (interpolation == IMG_NOISE_COSINE) {
+    // The three axes in one call: their polynomials evaluated side by side.
+    const double t[4] = {ax.t, ay.t, az.t, az.t};
+    double s[4], ds[4];
+    imagin::cosineWeights4(t, s, grad ? ds : nullptr);
+    sX = s[0], sY = s[1], sZ = s[2];
+    dsX = grad ? ds[0] : 0, dsY = grad ? ds[1] : 0, dsZ = grad ? ds[2] : 0;
+  } else {
+    sX = ax.t, sY = ay.t, sZ = az.t;   // linear: s(t) = t, ds/dt = 1
+    dsX = dsY = dsZ = 1;
+  }
 
   // Along x, then y, then z.
   double dx00 = v[0][0][1] - v[0][0][0], x00 = v[0][0][0] + sX * dx00;

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 
 namespace {
 
@@ -50,6 +52,29 @@ TEST(CosineWeight, IsMonotoneAndSymmetric) {
     EXPECT_LE(s, 1.0);
     previous = s;
     EXPECT_NEAR(s + img_cosine_weight(1 - t), 1.0, 2.3e-16) << "t = " << t;
+  }
+}
+
+// The four-lane form (noise's three axes at once) must give the scalar
+// functions' bits in every lane: noise's regression values depend on it.
+TEST(CosineWeight, FourLanesGiveTheScalarBits) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(-0.25, 1.25);
+  const double special[] = {0, 1, 0.5, std::nextafter(0.5, 0.0), std::nextafter(0.5, 1.0), 1e-300, -0.0,
+                            std::nan(""), INFINITY, -INFINITY, 0x1p-1074, std::nextafter(1.0, 0.0)};
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  for (int round = 0; round < 50000; ++round) {
+    double t[4];
+    for (int i = 0; i < 4; ++i)
+      t[i] = round < 3 ? special[(round * 4 + i) % 12] : (rng() % 16 == 0 ? special[rng() % 12] : unit(rng));
+    double s[4], ds[4], sOnly[4];
+    imagin::cosineWeights4(t, s, ds);
+    imagin::cosineWeights4(t, sOnly, nullptr);
+    for (int i = 0; i < 4; ++i) {
+      ASSERT_TRUE(same(s[i], img_cosine_weight(t[i]))) << "t = " << t[i];
+      ASSERT_TRUE(same(sOnly[i], s[i])) << "t = " << t[i];
+      ASSERT_TRUE(same(ds[i], img_cosine_weight_derivative(t[i]))) << "t = " << t[i];
+    }
   }
 }
 
