@@ -12,7 +12,11 @@
 // picture. The reference (uniform, --ref-spp, default 1024, another seed) is
 // cached in the working directory by scene text, size, sample count and build.
 //
-//   adaptive_bench [--scene FILE] [--size WxH] [--ref-spp N] [--threads T] [--quick]
+// --first-round instead compares first rounds (--spp-min 2, 4, 8) over a
+// ladder of E at --spp-max 64, with what the decision rule missed
+// (firstRoundStudy), against uniform 1 … 16 spp.
+//
+//   adaptive_bench [--scene FILE] [--size WxH] [--ref-spp N] [--threads T] [--quick] [--first-round]
 #include "compiler/frontend/Frontend.h"
 #include "compiler/lower/Lower.h"
 #include "ir/eval/Evaluator.h"
@@ -116,12 +120,69 @@ bool readCache(const std::string &path, Image &img, int w, int h) {
   return bool(in);
 }
 
+// Where the first round's size matters: for each first round (--spp-min) and
+// target E, the mean samples, the time, the RMSE and what the decision rule
+// missed: the pixels that stopped after round 0, their share of the picture's
+// squared error, and how many of them are more than 0.05 off in some channel
+// (an edge whose first samples agreed by chance, and no neighbour caught it).
+bool firstRoundStudy(const Scene &scene, const RenderOptions &base, const Image &reference, int sppMax) {
+  std::printf("%-36s %9s %9s %9s %10s %9s %9s %9s\n", "run", "spp_mean", "cpu_s", "wall_s", "rmse", "stopped",
+              "miss_se", "miss_px");
+  Image img;
+  for (int spp : {1, 2, 4, 8, 16}) {
+    RenderOptions o = base;
+    o.spp = spp;
+    Run run;
+    if (!renderRun(scene, o, &reference, img, run, 1)) return false;
+    std::printf("uniform --spp %-22d %9.1f %9.3f %9.3f %10.6f\n", spp, run.spp, run.cpu, run.wall, run.rmse);
+  }
+  for (int first : {2, 4, 8}) {
+    for (double e : {0.04, 0.02, 0.01, 0.005}) {
+      RenderOptions o = base;
+      o.sppMax = sppMax;
+      o.sppMin = first;
+      o.adaptiveError = e;
+      o.quiet = true;
+      std::string error;
+      RenderStats stats;
+      double c0 = cpuSeconds(), w0 = now();
+      if (!renderImage(scene, o, img, error, &stats)) {
+        std::fprintf(stderr, "adaptive_bench: %s\n", error.c_str());
+        return false;
+      }
+      double cpu = cpuSeconds() - c0, wall = now() - w0;
+      double total = 0, missed = 0;
+      size_t stopped = 0, missedPixels = 0;
+      for (size_t p = 0; p < img.pixels.size(); ++p) {
+        double se = 0, worst = 0;
+        for (int c = 0; c < 3; ++c) {
+          double d = std::clamp(img.pixels[p][c], 0.0, 1.0) - std::clamp(reference.pixels[p][c], 0.0, 1.0);
+          se += d * d;
+          worst = std::max(worst, std::fabs(d));
+        }
+        total += se;
+        if (stats.adaptiveSamples[p] == uint32_t(first)) {
+          ++stopped;
+          missed += se;
+          missedPixels += worst > 0.05;
+        }
+      }
+      char name[80];
+      std::snprintf(name, sizeof name, "--spp-min %d --spp-max %d --error %g", first, sppMax, e);
+      std::printf("%-36s %9.1f %9.3f %9.3f %10.6f %9.3f %9.3f %9zu\n", name, stats.samplesPerPixel, cpu, wall,
+                  std::sqrt(total / (3.0 * img.pixels.size())), double(stopped) / img.pixels.size(),
+                  total > 0 ? missed / total : 0.0, missedPixels);
+    }
+  }
+  return true;
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
   std::string scenePath = IMAGIN_SOURCE_DIR "/bench/scenes/soft_dof_fog.img";
   int width = 160, height = 120, refSpp = 1024, threads = 0;
-  bool quick = false;
+  bool quick = false, firstRound = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--scene" && i + 1 < argc) scenePath = argv[++i];
@@ -129,8 +190,9 @@ int main(int argc, char **argv) {
     else if (a == "--ref-spp" && i + 1 < argc) refSpp = std::atoi(argv[++i]);
     else if (a == "--threads" && i + 1 < argc) threads = std::atoi(argv[++i]);
     else if (a == "--quick") quick = true;
+    else if (a == "--first-round") firstRound = true;
     else {
-      std::fprintf(stderr, "usage: adaptive_bench [--scene FILE] [--size WxH] [--ref-spp N] [--threads T] [--quick]\n");
+      std::fprintf(stderr, "usage: adaptive_bench [--scene FILE] [--size WxH] [--ref-spp N] [--threads T] [--quick] [--first-round]\n");
       return 2;
     }
   }
@@ -176,6 +238,7 @@ int main(int argc, char **argv) {
     std::printf("reference: %d spp, from %s\n", refSpp, cacheName);
   }
   std::printf("scene %s, %dx%d\n", scenePath.c_str(), width, height);
+  if (firstRound) return firstRoundStudy(scene, base, reference, 64) ? 0 : 1;
   std::printf("%-28s %9s %9s %9s %10s\n", "run", "spp_mean", "cpu_s", "wall_s", "rmse");
   Image img;
   Run uniform64;

@@ -47,6 +47,8 @@ Rendering options (--jit, and the compiled executable):
   --spp N           samples per pixel (default 1)
   --spp-max N       adaptive sampling: up to N samples per pixel, more only
                     where the estimated error is above --error (--spp ignored)
+  --spp-min N       adaptive sampling's first round: N samples in every pixel
+                    before any decision, a power of two >= 2 (default 8)
   --error E         adaptive sampling's error target (default 0.01)
   --depth 8|16      PNG channel depth (default 8)
   --threads N       render threads (default: every core)

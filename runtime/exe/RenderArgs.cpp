@@ -68,6 +68,11 @@ RenderArgStatus parseRenderArg(int argc, char **argv, int &i, RenderArgs &args,
     if (!value(v)) return RenderArgStatus::Error;
     if (!parseWhole(v, 1, 1 << 20, n)) return bad("a positive whole number", v);
     args.render.sppMax = static_cast<int>(n);
+  } else if (a == "--spp-min") {
+    if (!value(v)) return RenderArgStatus::Error;
+    if (!parseWhole(v, 2, 1 << 20, n) || (n & (n - 1)) != 0)
+      return bad("a power of two from 2 to 1048576", v);
+    args.render.sppMin = static_cast<int>(n);
   } else if (a == "--error") {
     if (!value(v)) return RenderArgStatus::Error;
     double e = 0;
@@ -196,6 +201,8 @@ Renders the scene compiled into this program.
   --spp N           samples per pixel (default 1)
   --spp-max N       adaptive sampling: up to N samples per pixel, more only
                     where the estimated error is above --error (--spp ignored)
+  --spp-min N       adaptive sampling's first round: N samples in every pixel
+                    before any decision, a power of two >= 2 (default 8)
   --error E         adaptive sampling's error target (default 0.01)
   --depth 8|16      PNG channel depth (default 8)
   --threads N       render threads (default: every core)

@@ -25,16 +25,61 @@ double adaptivePixelError(const Color &a, const Color &b) {
   return (diff / 3) / 2 / std::max(kErrorFloor, mean / 3);
 }
 
+bool adaptiveFirstRoundValid(int sppMin) {
+  return sppMin >= 2 && sppMin <= (1 << 20) && (sppMin & (sppMin - 1)) == 0;
+}
+
+uint32_t adaptiveFirstRound(const RenderOptions &options) {
+  return uint32_t(std::max(1, std::min(options.sppMin, options.sppMax)));
+}
+
 uint32_t adaptiveBlock(uint32_t count) {
-  // The largest power of two dividing count, at most count / 2: so the block
-  // [count, count + block) is aligned on its size.
+  // The largest power of two dividing count, so that the block [count, count
+  // + block) is aligned on its size; at most count / 2 from 8 samples on.
+  // Below 8 (a small first round) a pixel doubles: its second estimate B is
+  // then as good as A, and it catches up with the default schedule at 8.
   uint32_t low = count & (~count + 1);
+  if (count < uint32_t(kAdaptiveFirstRound)) return low;
   uint32_t half = 1;
   while (half * 2 <= count / 2) half *= 2;   // the largest power of two <= count / 2
   return std::max<uint32_t>(1, std::min(low, half));
 }
 
+std::vector<float> adaptiveEdgeError(const std::vector<Color> &mean, int width, int height, uint32_t samples) {
+  std::vector<float> edge(mean.size(), 0.0f);
+  // An edge of contrast d splitting the pixel in two equal parts gives its
+  // samples a standard deviation of d / 2, and the mean of n of them (were
+  // they independent) d / (2 sqrt(n)).
+  const double scale = 0.5 / std::sqrt(double(std::max<uint32_t>(1, samples)));
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const Color &m = mean[size_t(y) * width + x];
+      double widest = 0;
+      auto against = [&](int xx, int yy) {
+        if (xx < 0 || yy < 0 || xx >= width || yy >= height) return;
+        const Color &q = mean[size_t(yy) * width + xx];
+        double d = 0;
+        for (int c = 0; c < 3; ++c) d += std::fabs(displayed(m[c]) - displayed(q[c]));
+        widest = std::max(widest, d / 3);
+      };
+      // The four neighbours sharing a side: an edge between two pixels lies
+      // in one of them (or on their border), so both are candidates.
+      against(x - 1, y);
+      against(x + 1, y);
+      against(x, y - 1);
+      against(x, y + 1);
+      edge[size_t(y) * width + x] = float(widest * scale);
+    }
+  }
+  return edge;
+}
+
 std::vector<uint8_t> adaptiveDecide(const std::vector<float> &error, int width, int height, double threshold) {
+  return adaptiveDecide(error, {}, width, height, threshold);
+}
+
+std::vector<uint8_t> adaptiveDecide(const std::vector<float> &error, const std::vector<float> &edge, int width,
+                                    int height, double threshold) {
   std::vector<uint8_t> more(error.size(), 0);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
@@ -51,6 +96,7 @@ std::vector<uint8_t> adaptiveDecide(const std::vector<float> &error, int width, 
         }
       }
       double own = error[size_t(y) * width + x];
+      if (!edge.empty()) own = std::max(own, double(edge[size_t(y) * width + x]));
       more[size_t(y) * width + x] = std::max(own, sum / n) > threshold;
     }
   }
@@ -70,7 +116,8 @@ void renderAdaptive(const CameraModel &camera, const Integrator &integrator, con
 
   // Rounds expected at most, for the progress fraction.
   int maxRounds = 1;
-  for (uint32_t n = std::min<uint32_t>(kAdaptiveFirstRound, sppMax); n < sppMax; n += adaptiveBlock(n)) ++maxRounds;
+  const uint32_t firstRound = adaptiveFirstRound(options);
+  for (uint32_t n = firstRound; n < sppMax; n += adaptiveBlock(n)) ++maxRounds;
 
   int round = 0;
   for (;; ++round) {
@@ -90,7 +137,7 @@ void renderAdaptive(const CameraModel &camera, const Integrator &integrator, con
               // The next aligned block: half the count so far (a net of its
               // own), round 0 the first block split in two.
               const uint32_t first = have;
-              const uint32_t add = have == 0 ? std::min<uint32_t>(kAdaptiveFirstRound, sppMax)
+              const uint32_t add = have == 0 ? firstRound
                                              : std::min(adaptiveBlock(have), sppMax - have);
               const uint32_t split = have == 0 ? add / 2 : 0;
               Color head{0, 0, 0}, tail{0, 0, 0};
@@ -127,7 +174,16 @@ void renderAdaptive(const CameraModel &camera, const Integrator &integrator, con
              : std::function<void(double)>());
 
     // Decide the next round from the whole picture (the same for every thread count).
-    std::vector<uint8_t> more = adaptiveDecide(error, width, height, options.adaptiveError);
+    // After round 0 only, the contrast with the neighbours stands in for
+    // the samples a pixel has not yet taken (adaptiveEdgeError); later its
+    // own halves decide, so a real edge does not force sppMax.
+    std::vector<float> edge;
+    if (round == 0) {
+      std::vector<Color> mean(pixels);
+      for (size_t p = 0; p < pixels; ++p) mean[p] = sum[p] / double(count[p]);
+      edge = adaptiveEdgeError(mean, width, height, firstRound);
+    }
+    std::vector<uint8_t> more = adaptiveDecide(error, edge, width, height, options.adaptiveError);
     bool any = false;
     for (size_t p = 0; p < pixels; ++p) {
       active[p] = more[p] && count[p] < sppMax;

@@ -44,6 +44,10 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
     error = "adaptive sampling needs --spp-max between 1 and 1048576 and a positive, finite --error";
     return false;
   }
+  if (adaptive && !adaptiveFirstRoundValid(options.sppMin)) {
+    error = "adaptive sampling's first round (--spp-min) must be a power of two between 2 and 1048576";
+    return false;
+  }
   const bool cropped = options.cropWidth > 0;
   if (cropped && (options.cropHeight < 1 || options.cropX < 0 || options.cropY < 0 ||
                   options.cropX > options.width - options.cropWidth ||
@@ -128,6 +132,7 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
     stats->renderSeconds = secondsSince(renderStart);
     stats->rays = 0;
     stats->samplesPerPixel = adaptive ? adaptiveResult.meanSamples : double(spp);
+    stats->adaptiveSamples = std::move(adaptiveResult.samples);
     for (size_t i = 0; i < rays.size(); i += 8) stats->rays += rays[i];
   }
   return true;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 struct ImgTracerVariant;   // Integrator.h: one variant of the tracer, or the dispatcher
 
@@ -31,6 +32,10 @@ struct RenderOptions {
   // `spp` is then ignored.
   int sppMax = 0;
   double adaptiveError = 0.01;
+  // Adaptive sampling's first round (`--spp-min`): the samples every pixel
+  // takes before any decision, a power of two >= 2 (kAdaptiveFirstRound, 8,
+  // by default; min(sppMin, sppMax) when sppMax is smaller).
+  int sppMin = 8;
   // Only the region [cropX, cropX + cropWidth) x [cropY, cropY + cropHeight)
   // of the width x height picture is rendered (`--tile`); the image is then of
   // the region's size and equal to that region of the whole picture, pixel for
@@ -50,6 +55,10 @@ struct RenderStats {
   double buildSeconds = 0, renderSeconds = 0;
   uint64_t rays = 0;
   double samplesPerPixel = 0;   // mean over the picture (spp, or what adaptive sampling took)
+  // Adaptive sampling: the samples each pixel of the whole picture took (a
+  // crop is cut from a whole render), row-major, for the benchmark's and the
+  // tests' view of where they went; empty for uniform sampling.
+  std::vector<uint32_t> adaptiveSamples;
 };
 
 // Renders `scene` and writes the picture. Returns false with a message in

@@ -34,7 +34,9 @@ TEST(AdaptiveBlock, AlignedBlocksOfHalfTheCountAtMost) {
   for (uint32_t c = 1; c < 5000; ++c) {
     uint32_t b = adaptiveBlock(c);
     EXPECT_EQ(c % b, 0u) << c;           // aligned: a net of its own
-    EXPECT_LE(b, std::max(1u, c / 2)) << c;
+    // From the default first round on, at most half the count; below it
+    // (a smaller --spp-min) a pixel may double.
+    EXPECT_LE(b, c >= uint32_t(kAdaptiveFirstRound) ? c / 2 : c) << c;
     EXPECT_EQ(b & (b - 1), 0u) << c;     // a power of two
   }
 }

@@ -1,6 +1,7 @@
 // Small scenes for the adaptive tests, built directly as Scene data: every
 // sampled effect at once (soft shadows of a point and a distant light, depth
-// of field, ground fog, a mirror), so every sample dimension is in use.
+// of field, ground fog, a mirror), so every sample dimension is in use; and
+// one of hard edges only.
 #pragma once
 
 #include "runtime/scene/Scene.h"
@@ -61,6 +62,36 @@ inline Scene sampledEffectsScene() {
   mirror.hasMaterial = true;
   mirror.material.reflection = {0.6, 0.6, 0.6};
   s.objects.push_back(mirror);
+  computeFeatures(s);
+  return s;
+}
+
+// Nothing but hard edges: a pinhole camera, a point light of no size, and
+// matte spheres of strong colours in front of the sky and over a floor, so
+// that a pixel's samples differ only where an edge (of an object, or of a
+// hard shadow) crosses it. What a small first round can miss.
+inline Scene sharpEdgesScene() {
+  Scene s;
+  Camera c;
+  c.location = {0, -8, 1.5};
+  c.lookAt = {0, 0, 0.7};
+  s.camera = c;
+  Light amb;
+  amb.kind = Light::Kind::Ambient;
+  amb.intensity = 0.15;
+  Light point;
+  point.kind = Light::Kind::Punctual;
+  point.location = {-4, -5, 6};
+  point.intensity = 1.3;
+  s.lights = {amb, point};
+  s.background.color = {0.2, 0.3, 0.8};
+  Object floor;
+  floor.kind = Object::Kind::Plane;
+  floor.points = {{0, 0, 0}, {0, 0, 1}};
+  s.objects.push_back(floor);
+  for (int i = 0; i < 4; ++i)
+    s.objects.push_back(sphereAt({1.6 * (i - 1.5), 0.8 * (i % 2), 0.45 + 0.1 * i}, 0.45 + 0.1 * i,
+                                 {1.0 - 0.25 * i, 0.2 + 0.2 * i, 0.1}));
   computeFeatures(s);
   return s;
 }
