@@ -47,7 +47,7 @@ void sortCrossings(CrossingList &list) {
 struct Operand {
   const GeoNode *node = nullptr;
   Bounds3 reach = Bounds3::infinite();
-  bool test = false;   // false: the box could not reject more than the parent's own
+  bool test = false;   // false: the box would seldom reject more than the parent's own
 
   Operand() = default;
   Operand(const GeoNode *n, const Bounds3 *parentBounds) : node(n) {
@@ -58,10 +58,10 @@ struct Operand {
     for (int i = 0; i < 3; ++i) size += std::fmax(std::fabs(b.lo[i]), std::fabs(b.hi[i]));
     double pad = 1e-7 * size;
     reach = {b.lo - Vec3{pad, pad, pad}, b.hi + Vec3{pad, pad, pad}};
-    // An operand whose box holds its parent's is met by any segment that reaches the parent.
-    test = !(parentBounds && b.lo.x <= parentBounds->lo.x && b.lo.y <= parentBounds->lo.y &&
-             b.lo.z <= parentBounds->lo.z && b.hi.x >= parentBounds->hi.x && b.hi.y >= parentBounds->hi.y &&
-             b.hi.z >= parentBounds->hi.z);
+    // The test costs about what a simple leaf's own intervals cost: worth it
+    // only where it rejects clearly more often than the parent's box (which
+    // the ray met to get here), a box of at most half the parent's area.
+    test = !parentBounds || !parentBounds->bounded() || b.surfaceArea() <= 0.5 * parentBounds->surfaceArea();
   }
 };
 
@@ -254,9 +254,15 @@ public:
         if (!insideSpans(sb, h.t)) out.push_back(h);
       return;
     }
+    crossingsIn(ray, -kWholeLine, kWholeLine, out);
+  }
+
+  void crossingsIn(const Ray &ray, double lo, double hi, CrossingList &out) const override {
+    if (kind_ == Object::Kind::Cut) return crossings(ray, out);
+    // The boundaries of the clipped spans: those in [lo, hi] are the full list's.
     SpanStack &stack = scratchSpans();
     const size_t base = stack.size();
-    spansIn(ray, -kWholeLine, kWholeLine, stack);
+    spansIn(ray, lo, hi, stack);
     for (size_t i = base; i < stack.size(); ++i) {
       const Span &sp = stack[i];
       if (sp.enter.leaf) out.push_back(sp.enter);
@@ -518,7 +524,7 @@ Color SceneGeometry::nodeTransmittance(const GeoNode &node, const Ray &ray, doub
     return node.intersect(ray, tMin, tMax, h) ? Color{0, 0, 0} : Color{1, 1, 1};
   }
   CrossingList list;
-  node.crossings(ray, list);
+  node.crossingsIn(ray, tMin, tMax, list);   // only those in range count
   Color t{1, 1, 1};
   for (const SceneHit &h : list) {
     if (!(h.t > tMin && h.t < tMax) || !h.leaf->castsShadows) continue;

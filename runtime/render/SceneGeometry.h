@@ -62,6 +62,9 @@ public:
   // outside may differ or be missing (SpanAlgebra.h, clipped lists). The
   // default filters spans().
   virtual void spansIn(const Ray &ray, double lo, double hi, SpanStack &out) const;
+  // The crossings that crossings() lists with lo <= t <= hi, in its order,
+  // and maybe others outside (the default: all of crossings()).
+  virtual void crossingsIn(const Ray &ray, double lo, double hi, CrossingList &out) const { crossings(ray, out); }
   virtual bool inside(Vec3 p) const = 0;
 
   Bounds3 bounds;                   // world space

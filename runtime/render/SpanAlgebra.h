@@ -47,7 +47,12 @@ public:
   Span &operator[](size_t i) { return data_[i]; }
   const Span &operator[](size_t i) const { return data_[i]; }
   void push(const Span &s) {
-    if (size_ == capacity_) reserve(size_ + 1);
+    if (size_ == capacity_) {
+      Span copy = s;   // s may live in the storage that grows
+      reserve(1);
+      data_[size_++] = copy;
+      return;
+    }
     data_[size_++] = s;
   }
   void truncate(size_t n) { size_ = n < size_ ? n : size_; }
