@@ -47,6 +47,15 @@ POVRAY_DIR = os.path.join(BENCH_DIR, "povray")
 CACHE_DIR = os.path.join(BENCH_DIR, ".cache")
 RACE_TARGET_RMSE = 0.01
 
+# Adaptive sampling in the race, one setting for every scene (chosen once, not
+# per scene): imaginc starts every pixel with 2 samples and takes up to 64
+# where its error estimate is above E, over a ladder of E (--adaptive-ladder);
+# POV-Ray runs its own recursive adaptive antialiasing (+AM2) at its default
+# threshold 0.3 over a ladder of recursion depths (--povray-adaptive-ladder).
+ADAPTIVE_SPP_MIN = 2
+ADAPTIVE_SPP_MAX = 64
+POVRAY_ADAPTIVE_THRESHOLD = 0.3
+
 FONT_DIRS = ["/usr/share/fonts/truetype/dejavu", "/usr/share/fonts/dejavu",
              "/usr/share/fonts/TTF"]
 
@@ -155,6 +164,7 @@ class Tools:
         self.imgcompare = os.path.join(bin_dir, "imgcompare")
         self.povray = shutil.which("povray")
         self.gnuplot = shutil.which("gnuplot")
+        self.povray_version = None
         self.help_text = ""
         self.version = ""
         self.build_id = ""
@@ -219,6 +229,37 @@ def file_hash(*parts):
         h.update(p.encode("utf-8") if isinstance(p, str) else p)
         h.update(b"\0")
     return h.hexdigest()[:24]
+
+
+def adaptive_args(error):
+    """imaginc's options for one rung of the adaptive ladder."""
+    return ["--spp-min", str(ADAPTIVE_SPP_MIN), "--spp-max", str(ADAPTIVE_SPP_MAX), "--error", "%g" % error]
+
+
+def povray_sampling_args(quality, adaptive_depth=None):
+    """POV-Ray's antialiasing options. Uniform ladder (adaptive_depth None):
+    quality 1 is no antialiasing; above, every pixel that differs at all from
+    a neighbour gets quality x quality jittered samples (+A0.0 +AM1). The
+    adaptive ladder: recursive supersampling (+AM2) to adaptive_depth levels
+    where neighbouring samples differ by more than POV-Ray's default
+    threshold."""
+    if adaptive_depth is not None:
+        return ["+A%g" % POVRAY_ADAPTIVE_THRESHOLD, "+AM2", "+R%d" % adaptive_depth, "+J"]
+    if quality <= 1:
+        return ["-A"]
+    return ["+A0.0", "+AM1", "+R%d" % quality, "+J"]
+
+
+def race_best(candidates):
+    """candidates: [(mode, time, how)] of one renderer, time None where the
+    mode never got there. Returns the fastest (mode, time, how), or (None,
+    None, None). A measured or interpolated time beats an extrapolated one
+    (a guess past the ladder's end) whatever their values."""
+    known = [c for c in candidates if c[1]]
+    if not known:
+        return None, None, None
+    inside = [c for c in known if c[2] != "extrapolated"]
+    return min(inside or known, key=lambda c: c[1])
 
 
 def time_to_reach(points, target):
@@ -474,19 +515,43 @@ class Bench:
                              same_as_jit=same)
                 print("  %-11s %5d spp  %8.3f s  rmse %-10s flip %s" % (
                     mode, spp, r.wall, fmt(m.get("rmse")), fmt(m.get("flip"))), flush=True)
+        self.run_adaptive(scene, info, ref)
+
+    def run_adaptive(self, scene, info, ref):
+        """--jit over the adaptive ladder (adaptive_args): mode jit-adaptive,
+        spp the most a pixel may take, error_target E."""
+        name = scene["name"]
+        w, h = self.args.size
+        for e in self.args.adaptive_ladder:
+            out = os.path.join(self.pictures, "%s-jit-adaptive-e%g.png" % (name, e))
+            cmd = self.jit_cmd(scene, out, 1, self.args.seed, extra=adaptive_args(e))
+            r = run_measured(cmd, timeout=self.args.timeout)
+            if not self.product(r, "jit-adaptive %s E %g" % (name, e)):
+                continue
+            m = compare(self.tools, out, ref, self.failures) or {}
+            startup = info.get("jit_startup_s")
+            render_s = None
+            if startup is not None and r.wall - startup > 0.02 * r.wall + 0.005:
+                render_s = r.wall - startup   # only a difference well above the timing noise
+            self.add_row(scene=name, mode="jit-adaptive", spp=ADAPTIVE_SPP_MAX, error_target=e,
+                         width=w, height=h, threads=self.args.threads or os.cpu_count(),
+                         wall_s=r.wall, compile_s=startup, render_s=render_s,
+                         render_estimated=render_s is not None, peak_rss_mb=r.maxrss_kb / 1024.0,
+                         rmse=m.get("rmse"), relmse=m.get("relmse"), flip=m.get("flip"),
+                         flip_max=m.get("flip_max"), worst=m.get("worst"), over_k=m.get("over_k"))
+            print("  %-11s E %-7g %8.3f s  rmse %-10s flip %s" % (
+                "adaptive", e, r.wall, fmt(m.get("rmse")), fmt(m.get("flip"))), flush=True)
 
     # -- the race against POV-Ray
 
-    def povray_cmd(self, scene, pov, out, quality, size):
+    def povray_cmd(self, scene, pov, out, quality, size, adaptive_depth=None):
+        """quality: Declare=Quality (area light grids and focal blur scale with
+        it, bench/povray/README.md) and the uniform grid; adaptive_depth: the
+        adaptive ladder's rung instead (povray_sampling_args)."""
         w, h = size
         cmd = [self.tools.povray, "+I" + pov, "+O" + out, "+FN8", "+W%d" % w, "+H%d" % h,
                "-D", "-P", "-V", "+Q9", "File_Gamma=1.0", "Declare=Quality=%d" % quality]
-        if quality <= 1:
-            cmd.append("-A")
-        else:
-            # Non-adaptive-threshold supersampling: every pixel that differs at
-            # all from a neighbour gets quality x quality jittered samples.
-            cmd += ["+A0.0", "+AM1", "+R%d" % quality, "+J"]
+        cmd += povray_sampling_args(quality, adaptive_depth)
         if self.args.threads:
             cmd.append("+WT%d" % self.args.threads)
         return cmd
@@ -515,12 +580,8 @@ class Bench:
             print("== race %s" % scene["name"], flush=True)
             ladder = self.args.povray_ladder
             ref_q = self.args.povray_ref_quality
-            ref = os.path.join(work, "%s-ref-q%d.png" % (scene["name"], ref_q))
-            r = run_measured(self.povray_cmd(scene, os.path.basename(pov), os.path.basename(ref),
-                                             ref_q, size), cwd=work, timeout=self.args.timeout * 8)
-            if not r.ok:
-                # POV-Ray is the peer, not the product: its failure skips the race.
-                self.skipped.append("race %s: povray failed: %s" % (scene["name"], r.describe()))
+            ref = self.povray_reference(scene, pov, work, ref_q, size)
+            if not ref:
                 continue
             pov_points = []
             for q in ladder:
@@ -538,17 +599,70 @@ class Bench:
                              relmse=m.get("relmse"), flip=m.get("flip"), flip_max=m.get("flip_max"),
                              worst=m.get("worst"), over_k=m.get("over_k"), povray_quality=q)
                 print("  povray q%-3d %8.3f s  rmse %s" % (q, r.wall, fmt(m.get("rmse"))), flush=True)
+            pov_adaptive = []
+            for depth in self.args.povray_adaptive_ladder:
+                out = os.path.join(work, "%s-adaptive-r%d.png" % (scene["name"], depth))
+                r = run_measured(self.povray_cmd(scene, os.path.basename(pov), os.path.basename(out),
+                                                 depth, size, adaptive_depth=depth),
+                                 cwd=work, timeout=self.args.timeout)
+                if not r.ok:
+                    self.skipped.append("race %s adaptive R%d: povray failed: %s" % (scene["name"], depth, r.describe()))
+                    continue
+                m = compare(self.tools, out, ref, self.failures) or {}
+                pov_adaptive.append((r.wall, m.get("rmse")))
+                self.add_row(scene=scene["name"], mode="povray-adaptive", spp=(2 ** depth + 1) ** 2,
+                             width=size[0], height=size[1], threads=self.args.threads or os.cpu_count(),
+                             wall_s=r.wall, peak_rss_mb=r.maxrss_kb / 1024.0, rmse=m.get("rmse"),
+                             relmse=m.get("relmse"), flip=m.get("flip"), flip_max=m.get("flip_max"),
+                             worst=m.get("worst"), over_k=m.get("over_k"), povray_quality=depth,
+                             error_target=POVRAY_ADAPTIVE_THRESHOLD)
+                print("  povray adaptive R%-2d %8.3f s  rmse %s" % (depth, r.wall, fmt(m.get("rmse"))), flush=True)
+
             def ours(mode):
                 return [(row["wall_s"], row["rmse"]) for row in self.rows
                         if row["scene"] == scene["name"] and row["mode"] == mode
                         and (row["width"], row["height"]) == tuple(size)]
-            t_ours, how_ours = time_to_reach(ours("jit"), RACE_TARGET_RMSE)
-            t_exe, how_exe = time_to_reach(ours("exe"), RACE_TARGET_RMSE)
-            t_pov, how_pov = time_to_reach(pov_points, RACE_TARGET_RMSE)
-            ratio = t_pov / t_ours if t_ours and t_pov else None
-            self.race.append(dict(scene=scene["name"], imaginc_s=t_ours, imaginc_how=how_ours,
-                                  exe_s=t_exe, exe_how=how_exe,
-                                  povray_s=t_pov, povray_how=how_pov, ratio=ratio))
+
+            def reach(mode, points):
+                t, how = time_to_reach(points, RACE_TARGET_RMSE)
+                return mode, t, how
+
+            modes = dict(jit=reach("uniform", ours("jit")), jit_adaptive=reach("adaptive", ours("jit-adaptive")),
+                         exe=reach("uniform", ours("exe")), povray=reach("uniform", pov_points),
+                         povray_adaptive=reach("adaptive", pov_adaptive))
+            best_ours = race_best([modes["jit"], modes["jit_adaptive"]])
+            best_pov = race_best([modes["povray"], modes["povray_adaptive"]])
+            ratio = best_pov[1] / best_ours[1] if best_ours[1] and best_pov[1] else None
+            self.race.append(dict(scene=scene["name"], imaginc=best_ours, exe=modes["exe"], povray=best_pov,
+                                  modes=modes, ratio=ratio))
+
+    def povray_reference(self, scene, pov, work, quality, size):
+        """POV-Ray's converged picture of a scene, kept in bench/.cache/ under
+        a hash of the .pov text, the files beside it, the command and POV-Ray's
+        version (it changes only when one of them does)."""
+        cmd = self.povray_cmd(scene, os.path.basename(pov), "REF.png", quality, size)
+        parts = []
+        for f in [pov] + (scene["povray_files"] or []):
+            with open(f, "rb") as fh:
+                parts.append(fh.read())
+        if not self.tools.povray_version:
+            v = run_measured([self.tools.povray, "--version"], timeout=30)
+            self.tools.povray_version = (v.stdout + v.stderr).strip().splitlines()[:1] or ["?"]
+        key = file_hash(" ".join(cmd[1:]), " ".join(self.tools.povray_version), *parts)
+        os.makedirs(CACHE_DIR, exist_ok=True)
+        cached = os.path.join(CACHE_DIR, "povray-%s-%dx%d-q%d-%s.png" % (scene["name"], size[0], size[1], quality, key))
+        if os.path.exists(cached) and not self.args.refresh_references:
+            return cached
+        out = "%s-ref-q%d.png" % (scene["name"], quality)
+        r = run_measured(self.povray_cmd(scene, os.path.basename(pov), out, quality, size),
+                         cwd=work, timeout=self.args.timeout * 8)
+        if not r.ok:
+            # POV-Ray is the peer, not the product: its failure skips the race.
+            self.skipped.append("race %s: povray failed: %s" % (scene["name"], r.describe()))
+            return None
+        shutil.move(os.path.join(work, out), cached + ".tmp.png")   # work may be on another file system
+        os.replace(cached + ".tmp.png", cached)
+        return cached
 
     # -- time per ray against object count
 
@@ -590,7 +704,7 @@ class Bench:
 
     def write_csv(self):
         path = os.path.join(self.args.out, "bench.csv")
-        fields = ["scene", "mode", "spp", "povray_quality", "width", "height", "threads", "wall_s",
+        fields = ["scene", "mode", "spp", "error_target", "povray_quality", "width", "height", "threads", "wall_s",
                   "compile_s", "render_s", "render_estimated", "parse_s", "evaluate_s", "optimise_s",
                   "codegen_s", "bvh_s", "rays", "rays_per_s", "peak_rss_mb", "rmse", "relmse",
                   "flip", "flip_max", "worst", "over_k", "same_as_jit"]
@@ -614,7 +728,7 @@ class Bench:
         made = []
         for scene in sorted({r["scene"] for r in self.rows}):
             series = []
-            for mode in ("jit", "exe", "jit-generic", "povray"):
+            for mode in ("jit", "jit-adaptive", "exe", "jit-generic", "povray", "povray-adaptive"):
                 pts = [(r["wall_s"], r["rmse"], r["flip"], r["spp"]) for r in self.rows
                        if r["scene"] == scene and r["mode"] == mode and r.get("rmse")]
                 if pts:
@@ -661,8 +775,13 @@ class Bench:
         add("| --- | --- | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
         for r in self.rows:
             render = fmt(r.get("render_s"), 3) + ("*" if r.get("render_estimated") else "")
+            spp = r["spp"]
+            if r["mode"] == "jit-adaptive":
+                spp = "%d-%d, E %g" % (ADAPTIVE_SPP_MIN, r["spp"], r["error_target"])
+            elif r["mode"] == "povray-adaptive":
+                spp = "+AM2 +R%d +A%g" % (r["povray_quality"], r["error_target"])
             add("| %s | %s | %s | %dx%d | %s | %s | %s | %s | %s | %s | %s |" % (
-                r["scene"], r["mode"], r["spp"], r["width"], r["height"], fmt(r["wall_s"], 3), render,
+                r["scene"], r["mode"], spp, r["width"], r["height"], fmt(r["wall_s"], 3), render,
                 fmt_rate(r.get("rays_per_s")), fmt(r.get("peak_rss_mb"), 0), fmt(r.get("rmse")),
                 fmt(r.get("relmse")), fmt(r.get("flip"))))
         add("")
@@ -705,18 +824,38 @@ class Bench:
             add("")
             add("## The race against POV-Ray (time to RMSE %.2f against each one's own reference)" % RACE_TARGET_RMSE)
             add("")
-            add("| scene | imaginc --jit s | | executable s | | POV-Ray s | | POV-Ray / imaginc --jit |")
+            add("Each renderer's best time over its sampling modes (uniform ladder or adaptive ladder):")
+            add("")
+            add("| scene | imaginc --jit s | from | executable s | from | POV-Ray s | from | POV-Ray / imaginc --jit |")
             add("| --- | ---: | --- | ---: | --- | ---: | --- | ---: |")
+
+            def cell(c):
+                mode, t, how = c
+                return fmt(t, 3), ("%s, %s" % (mode, how)) if t else "not reached"
+
             for r in self.race:
                 add("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                    r["scene"], fmt(r["imaginc_s"], 3), r["imaginc_how"] or "not reached",
-                    fmt(r["exe_s"], 3), r["exe_how"] or "not reached",
-                    fmt(r["povray_s"], 3), r["povray_how"] or "not reached", fmt(r["ratio"], 3)))
+                    (r["scene"],) + cell(r["imaginc"]) + cell(r["exe"]) + cell(r["povray"]) + (fmt(r["ratio"], 3),)))
+            add("")
+            add("Every mode's time (s) to RMSE %.2f:" % RACE_TARGET_RMSE)
+            add("")
+            add("| scene | imaginc uniform | imaginc adaptive | executable uniform | POV-Ray uniform | POV-Ray adaptive |")
+            add("| --- | ---: | ---: | ---: | ---: | ---: |")
+            for r in self.race:
+                m = r["modes"]
+                add("| %s | %s |" % (r["scene"], " | ".join(
+                    "%s%s" % (fmt(m[k][1], 3), " (extrapolated)" if m[k][2] == "extrapolated" else "")
+                    for k in ("jit", "jit_adaptive", "exe", "povray", "povray_adaptive"))))
             add("")
             add("Times are whole commands (imaginc --jit: compiling included; the executable: rendering only; "
                 "POV-Ray: parsing included), interpolated in log-log between the ladder's rungs "
-                "(extrapolated along the last two when the ladder stops short). Target (issue 7): POV-Ray / "
-                "imaginc at least 3, at least 10 on textures.")
+                "(extrapolated along the last two when the ladder stops short). Uniform: imaginc --spp %s, "
+                "POV-Ray +A0.0 +AM1 grids %s. Adaptive, one setting for every scene: imaginc --spp-min %d "
+                "--spp-max %d --error E for E in %s; POV-Ray +AM2 +A%g +J, recursion depth +R in %s. "
+                "Target (issue 7): POV-Ray / imaginc at least 3, at least 10 on textures." % (
+                    ",".join(map(str, self.args.ladder)), ",".join(map(str, self.args.povray_ladder)),
+                    ADAPTIVE_SPP_MIN, ADAPTIVE_SPP_MAX, ",".join("%g" % e for e in self.args.adaptive_ladder),
+                    POVRAY_ADAPTIVE_THRESHOLD, ",".join(map(str, self.args.povray_adaptive_ladder))))
         if self.scaling:
             add("")
             add("## Time per ray against object count (1 spp, %dx%d)" % tuple(self.args.size))
@@ -826,6 +965,16 @@ def parse_ints(text):
     return values
 
 
+def parse_floats(text):
+    try:
+        values = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError("expected numbers separated by commas")
+    if not values or min(values) <= 0 or not all(math.isfinite(v) for v in values):
+        raise argparse.ArgumentTypeError("expected positive numbers")
+    return values
+
+
 def parse_scaling(text):
     return [] if text.strip() == "0" else parse_ints(text)
 
@@ -851,6 +1000,13 @@ def main(argv=None):
     p.add_argument("--no-race", action="store_true", help="skip the POV-Ray race")
     p.add_argument("--race-size", type=parse_size, help="size of the race (default 640x480; smoke 32x24)")
     p.add_argument("--povray-ladder", type=parse_ints, help="POV-Ray antialiasing grids (default 1,2,3,4; smoke 1,2)")
+    p.add_argument("--adaptive-ladder", type=parse_floats,
+                   help="error targets E of imaginc's adaptive runs (--spp-min %d --spp-max %d --error E; "
+                   "default 0.08,0.04,0.02,0.01; smoke 0.08)" % (ADAPTIVE_SPP_MIN, ADAPTIVE_SPP_MAX))
+    p.add_argument("--no-adaptive", action="store_true", help="skip both renderers' adaptive ladders")
+    p.add_argument("--povray-adaptive-ladder", type=parse_ints,
+                   help="recursion depths of POV-Ray's adaptive runs (+AM2 +A%g +RN; default 2,3,4; smoke 2)"
+                   % POVRAY_ADAPTIVE_THRESHOLD)
     p.add_argument("--povray-ref-quality", type=int, help="grid of POV-Ray's reference (at least 4 x the largest grid, so 16 x its samples)")
     p.add_argument("--scaling", type=parse_scaling, help="object counts of the time-per-ray series "
                    "(default 1000,10000,100000,1000000; smoke 100,1000; 0 to skip)")
@@ -866,6 +1022,10 @@ def main(argv=None):
     args.generic_spp = args.generic_spp or max(args.ladder)
     args.race_size = args.race_size or args.size
     args.povray_ladder = args.povray_ladder or ([1, 2] if smoke else [1, 2, 3, 4])
+    args.adaptive_ladder = [] if args.no_adaptive else (args.adaptive_ladder or
+                                                        ([0.08] if smoke else [0.08, 0.04, 0.02, 0.01]))
+    args.povray_adaptive_ladder = [] if args.no_adaptive else (args.povray_adaptive_ladder or
+                                                               ([2] if smoke else [2, 3, 4]))
     # POV-Ray's reference, like imaginc's, takes at least 16 x the samples of
     # the largest rung: a grid 4 x as fine.
     args.povray_ref_quality = max(args.povray_ref_quality or 0, 4 * max(args.povray_ladder))

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Unit tests of run_bench.py's own logic (the CTest test bench_logic):
-reading a compiler breakdown, and the time to reach an error."""
+reading a compiler breakdown, the time to reach an error, and the race's
+sampling modes (each renderer's uniform and adaptive ladders, the best of them)."""
 import os
 import sys
 import unittest
@@ -29,6 +30,36 @@ class TimeToReach(unittest.TestCase):
         self.assertEqual(run_bench.time_to_reach([(1, 0.05), (4, 0.06)], 0.01), (None, None))
         self.assertEqual(run_bench.time_to_reach([], 0.01), (None, None))
         self.assertEqual(run_bench.time_to_reach([(1, None)], 0.01), (None, None))
+
+
+class RaceModes(unittest.TestCase):
+    def test_best_is_the_fastest_mode_that_got_there(self):
+        self.assertEqual(run_bench.race_best([("uniform", 1.2, "interpolated"), ("adaptive", 0.7, "measured")]),
+                         ("adaptive", 0.7, "measured"))
+        self.assertEqual(run_bench.race_best([("uniform", 1.2, "interpolated"), ("adaptive", None, None)]),
+                         ("uniform", 1.2, "interpolated"))
+        self.assertEqual(run_bench.race_best([("uniform", None, None)]), (None, None, None))
+
+    def test_a_guess_past_the_ladder_loses_to_a_measured_time(self):
+        self.assertEqual(run_bench.race_best([("uniform", 1.5, "interpolated"), ("adaptive", 0.4, "extrapolated")]),
+                         ("uniform", 1.5, "interpolated"))
+        self.assertEqual(run_bench.race_best([("uniform", 1.5, "extrapolated"), ("adaptive", 0.4, "extrapolated")]),
+                         ("adaptive", 0.4, "extrapolated"))
+
+    def test_adaptive_settings_are_one_for_every_scene(self):
+        self.assertEqual(run_bench.adaptive_args(0.02),
+                         ["--spp-min", "2", "--spp-max", "64", "--error", "0.02"])
+        self.assertEqual(run_bench.povray_sampling_args(3, adaptive_depth=2), ["+A0.3", "+AM2", "+R2", "+J"])
+
+    def test_povray_uniform_grids(self):
+        self.assertEqual(run_bench.povray_sampling_args(1), ["-A"])
+        self.assertEqual(run_bench.povray_sampling_args(4), ["+A0.0", "+AM1", "+R4", "+J"])
+
+    def test_error_ladders_are_positive_numbers(self):
+        self.assertEqual(run_bench.parse_floats("0.08, 0.04,0.01"), [0.08, 0.04, 0.01])
+        for bad in ("0", "-0.1", "x", "", "nan"):
+            with self.assertRaises(Exception):
+                run_bench.parse_floats(bad)
 
 
 class ParseStats(unittest.TestCase):
