@@ -74,6 +74,13 @@ int cubicInInterval(const double *c, double t0, double t1, double *roots, bool &
 
 } // namespace
 
+int solveFastCubicInInterval(const double *coeffs, double t0, double t1, double *roots, bool *trusted) {
+  bool good = fastInputUsable<3>(coeffs, t0, t1);
+  const int n = good ? cubicInInterval(coeffs, t0, t1, roots, good) : 0;
+  *trusted = good;
+  return good ? n : 0;
+}
+
 int solveFastInInterval(const double *coeffs, int degree, double t0, double t1, double *roots, bool *trusted) {
   bool good = true;
   int n = 0;

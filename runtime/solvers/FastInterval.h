@@ -28,4 +28,9 @@ namespace imagin {
 
 int solveFastInInterval(const double *coeffs, int degree, double t0, double t1, double *roots, bool *trusted);
 
+// The same for a cubic (coeffs[0..3]) without the dispatch on the degree:
+// what solveInInterval calls for the prism's walls. A zero leading
+// coefficient or a non-finite input is untrusted (*trusted false, 0 roots).
+int solveFastCubicInInterval(const double *coeffs, double t0, double t1, double *roots, bool *trusted);
+
 } // namespace imagin

@@ -139,11 +139,23 @@ inline int quadraticRootsInInterval(double a, double b, double c, double t0, dou
 
 // Whether the fast paths may take the polynomial at all: a degree they
 // handle (up to maxDegree), finite coefficients and interval, and a nonzero
-// leading coefficient (degree 0 aside).
+// leading coefficient (degree 0 aside). Finiteness without a branch per
+// value: x - x is exactly 0 for a finite x and NaN for an infinity or a NaN,
+// so the sum of those differences is 0 exactly when every value is finite.
 inline bool fastInputUsable(const double *coeffs, int degree, int maxDegree, double t0, double t1) {
-  bool usable = degree >= 0 && degree <= maxDegree && std::isfinite(t0) && std::isfinite(t1) && t0 <= t1;
-  for (int i = 0; usable && i <= degree; ++i) usable = std::isfinite(coeffs[i]);
-  return usable && !(degree >= 1 && coeffs[degree] == 0);
+  if (degree < 0 || degree > maxDegree) return false;
+  double zero = (t0 - t0) + (t1 - t1);
+  for (int i = 0; i <= degree; ++i) zero += coeffs[i] - coeffs[i];
+  return zero == 0 && t0 <= t1 && !(degree >= 1 && coeffs[degree] == 0);
+}
+
+// The same for a polynomial of exactly degree N (the shapes' cubics and
+// quartics), unrolled: the entry check of the degree-specific entry points.
+template <int N> [[gnu::always_inline]] inline bool fastInputUsable(const double *coeffs, double t0, double t1) {
+  double zero = (t0 - t0) + (t1 - t1);
+#pragma GCC unroll 8
+  for (int i = 0; i <= N; ++i) zero += coeffs[i] - coeffs[i];
+  return zero == 0 && t0 <= t1 && coeffs[N] != 0;
 }
 
 // Whether p(x + h) is within p's rounding bound at x, so that the evaluation
@@ -195,27 +207,6 @@ template <int N> struct BernsteinSigns {
   // variation, a start for the iteration that uses the interior coefficients.
   double crossing;
 };
-
-// The Taylor shift of p (degree N) to t0, a_i = p^(i)(t0) / i!, each as its
-// own Horner evaluation at t0 (of the i-th derivative's coefficients over i!),
-// so the N + 1 of them run side by side instead of the N (N + 1) / 2 dependent
-// steps of the classical shift; m_i the same sums on |c| and |t0| (each term's
-// magnitude, the bound the sign test needs).
-template <int N> [[gnu::always_inline]] inline void taylorShift(const double *c, double t0, double *a, double *m) {
-  const double at0 = std::fabs(t0);
-#pragma GCC unroll 8
-  for (int i = 0; i <= N; ++i) {
-    double y = c[N] * BernsteinWeights::binomial(N, i), mu = std::fabs(y);
-#pragma GCC unroll 8
-    for (int k = N - 1; k >= i; --k) {
-      const double weight = BernsteinWeights::binomial(k, i);   // C(k, i): from t^k's i-th derivative / i!
-      y = y * t0 + c[k] * weight;
-      mu = mu * at0 + std::fabs(c[k]) * weight;
-    }
-    a[i] = y;
-    m[i] = mu;
-  }
-}
 
 // The Taylor coefficients a (and their magnitudes m) of p(t0 + h s) from
 // those of p(t0 + s): a_i h^i.
@@ -282,47 +273,46 @@ template <int N> [[gnu::always_inline]] inline BernsteinSigns<N> bernsteinSigns(
 }
 
 // The cubic's version (the prism's walls and the surface of revolution's
-// segments): the Taylor shift as four independent Horner chains
-// (taylorShift), then all four coefficients and their certainty, and the
-// sign changes counted with selects: no branch on the data before the one
-// that dispatches on the count (those calls mix no root and one root, so the
-// per-coefficient branches above mispredicted). The same decisions as the
-// generic loop. Measured slower for the torus's quartics, which keep it.
+// segments), lean: the Taylor coefficients at t0 as three independent Horner
+// chains, one rounding bound for all four Bernstein coefficients, and the
+// sign changes counted with selects (no branch on the data before the one
+// that dispatches on the count: those calls mix no root and one root). The
+// bound: the magnitude the generic loop gives b_k, sum_i w_ki m_i with
+// w_ki <= 1, is at most sum_i m_i = sum_j |c_j| (|t0| + h)^j =: S (the
+// binomial expansion of the shifted magnitudes), and each b_k is a few
+// roundings on terms of at most that size, so |b_k| > 40 eps S is a sign
+// beyond rounding; S is one Horner chain on |c| instead of a magnitude per
+// coefficient (S bounds every per-coefficient magnitude, so the test is at
+// least as strict as the generic one). Measured slower for the
+// torus's quartics in the select form, which keep the loop.
 template <> [[gnu::always_inline]] inline BernsteinSigns<3> bernsteinSigns<3>(const double *c, double t0, double t1) {
-  constexpr int N = 3;
-  double a[N + 1], m[N + 1];
-  if (t0 != 0) {
-    taylorShift<N>(c, t0, a, m);   // the prism's walls, solved on [-margin, 1 + margin]
-  } else {
-#pragma GCC unroll 8
-    for (int i = 0; i <= N; ++i) {
-      a[i] = c[i];
-      m[i] = std::fabs(c[i]);
-    }
-  }
   const double h = t1 - t0;
-  scaleToInterval<N>(a, m, h);
-  const double unit = kEps * 8 * (N + 2);
-  double b[N + 1];
-  bool certain = std::fabs(a[0]) > unit * m[0];
-  b[0] = a[0];
-#pragma GCC unroll 8
-  for (int k = 1; k <= N; ++k) {
-    double bk = a[0], mb = m[0];
-#pragma GCC unroll 8
-    for (int i = 1; i <= k; ++i) {
-      bk += kBernsteinWeights.w[N][k][i] * a[i];
-      mb += kBernsteinWeights.w[N][k][i] * m[i];
-    }
-    b[k] = bk;
-    certain &= std::fabs(bk) > unit * mb;
+  double a0 = c[0], a1 = c[1], a2 = c[2];
+  if (t0 != 0) {   // the prism's walls, solved on [-margin, 1 + margin]
+    a2 = 3 * c[3] * t0 + c[2];                   // p''(t0) / 2
+    a1 = (3 * c[3] * t0 + 2 * c[2]) * t0 + c[1]; // p'(t0)
+    a0 = ((c[3] * t0 + c[2]) * t0 + c[1]) * t0 + c[0];
   }
-  BernsteinSigns<N> out{-1, a[0], 0, 0};
+  const double h2 = h * h;
+  a1 *= h;
+  a2 *= h2;
+  const double a3 = c[3] * (h2 * h);
+  const double reach = std::fabs(t0) + h;
+  const double bound = kEps * 40 *
+      (((std::fabs(c[3]) * reach + std::fabs(c[2])) * reach + std::fabs(c[1])) * reach + std::fabs(c[0]));
+  double b[4];
+  b[0] = a0;
+  b[1] = a0 + a1 * (1.0 / 3);
+  b[2] = a0 + (2 * a1 + a2) * (1.0 / 3);
+  b[3] = ((a0 + a1) + a2) + a3;
+  BernsteinSigns<3> out{-1, a0, 0, 0};
+  const bool certain = (std::fabs(b[0]) > bound) & (std::fabs(b[1]) > bound) & (std::fabs(b[2]) > bound) &
+                       (std::fabs(b[3]) > bound);
   if (!certain) return out;
   int variations = 0;
   double before = 0, after = 0, change = 0;
 #pragma GCC unroll 8
-  for (int k = 1; k <= N; ++k) {
+  for (int k = 1; k <= 3; ++k) {
     const bool flips = (b[k] > 0) != (b[k - 1] > 0);
     variations += flips;
     before = flips ? b[k - 1] : before;   // the last change wins
@@ -330,8 +320,8 @@ template <> [[gnu::always_inline]] inline BernsteinSigns<3> bernsteinSigns<3>(co
     change = flips ? double(k) : change;
   }
   out.variations = variations;
-  out.last = b[N];
-  if (variations > 0) out.crossing = t0 + h * ((change - 1) + before / (before - after)) * (1.0 / N);
+  out.last = b[3];
+  if (variations > 0) out.crossing = t0 + h * ((change - 1) + before / (before - after)) * (1.0 / 3);
   return out;
 }
 

@@ -259,6 +259,20 @@ int quarticFirst(const double *c, double t0, double t1, double *root, bool &trus
 
 } // namespace
 
+int solveFirstFastCubicInInterval(const double *coeffs, double t0, double t1, double *root, bool *trusted) {
+  bool good = fastInputUsable<3>(coeffs, t0, t1);
+  const int n = good ? cubicFirst(coeffs, t0, t1, root, good) : 0;
+  *trusted = good;
+  return good ? n : 0;
+}
+
+int solveFirstFastQuarticInInterval(const double *coeffs, double t0, double t1, double *root, bool *trusted) {
+  bool good = fastInputUsable<4>(coeffs, t0, t1);
+  const int n = good ? quarticFirst(coeffs, t0, t1, root, good) : 0;
+  *trusted = good;
+  return good ? n : 0;
+}
+
 int solveFirstFastInInterval(const double *coeffs, int degree, double t0, double t1, double *root, bool *trusted) {
   bool good = true;
   int n = 0;

@@ -32,4 +32,11 @@ namespace imagin {
 
 int solveFirstFastInInterval(const double *coeffs, int degree, double t0, double t1, double *root, bool *trusted);
 
+// The same for a cubic (coeffs[0..3]: the surface of revolution's segments)
+// and a quartic (coeffs[0..4]: the torus) without the dispatch on the
+// degree: what solveFirstInInterval calls for those. A zero leading
+// coefficient or a non-finite input is untrusted (*trusted false, 0).
+int solveFirstFastCubicInInterval(const double *coeffs, double t0, double t1, double *root, bool *trusted);
+int solveFirstFastQuarticInInterval(const double *coeffs, double t0, double t1, double *root, bool *trusted);
+
 } // namespace imagin

@@ -59,6 +59,17 @@ int solveInInterval(const double *coeffs, int degree, double t0, double t1, doub
                     SolverMode mode, SolverStats *stats) {
   if (tRecorder) record(coeffs, degree, t0, t1, false);
   if (mode == SolverMode::Reference) return referenceRootsInInterval(coeffs, degree, t0, t1, roots);
+  if (mode == SolverMode::Fast && degree == 3 && coeffs[3] != 0) {
+    // The prism's walls: the cubic's own entry point, no trimming of the
+    // degree or dispatch on it (measured a few ns per call, a tenth of the
+    // prism's solve).
+    if (stats) ++stats->calls;
+    bool trusted = false;
+    const int found = solveFastCubicInInterval(coeffs, t0, t1, roots, &trusted);
+    if (trusted) return found;
+    if (stats) ++stats->fallbacks;
+    return findRootsInInterval(coeffs, degree, t0, t1, roots);
+  }
   if (mode == SolverMode::Fast && degree >= 0 && degree <= 4) {
     if (stats) ++stats->calls;
     const int n = effectiveDegree(coeffs, degree);
@@ -85,7 +96,16 @@ int solveInInterval(const double *coeffs, int degree, double t0, double t1, doub
 int solveFirstInInterval(const double *coeffs, int degree, double t0, double t1, double *root, SolverMode mode,
                          SolverStats *stats) {
   if (tRecorder) record(coeffs, degree, t0, t1, true);
-  if (mode == SolverMode::Fast && degree >= 0 && degree <= 4) {
+  if (mode == SolverMode::Fast && (degree == 3 || degree == 4) && coeffs[degree] != 0) {
+    // The surface of revolution's cubics and the torus's quartics: their own
+    // entry points, as solveInInterval's cubic.
+    if (stats) ++stats->calls;
+    bool trusted = false;
+    const int found = degree == 4 ? solveFirstFastQuarticInInterval(coeffs, t0, t1, root, &trusted)
+                                  : solveFirstFastCubicInInterval(coeffs, t0, t1, root, &trusted);
+    if (trusted) return found;
+    if (stats) ++stats->fallbacks;
+  } else if (mode == SolverMode::Fast && degree >= 0 && degree <= 4) {
     if (stats) ++stats->calls;
     bool trusted = false;
     const int found = solveFirstFastInInterval(coeffs, effectiveDegree(coeffs, degree), t0, t1, root, &trusted);

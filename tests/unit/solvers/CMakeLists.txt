@@ -6,6 +6,7 @@ add_executable(solvers_tests
   IntervalRootsTest.cpp
   RootSolverTest.cpp
   FastIntervalTest.cpp
-  FirstRootTest.cpp)
+  FirstRootTest.cpp
+  EntryPointsTest.cpp)
 target_link_libraries(solvers_tests PRIVATE imagin_math GTest::gtest_main)
 gtest_discover_tests(solvers_tests)
