@@ -211,8 +211,8 @@ bool ShaderCode::functionValue(const TextureFunction &f, V3 q, const UserResolve
 // img_noise / img_noise_value_gradient (runtime/noise/Noise.cpp evaluate())
 // with the parameters folded: the checks on them, the octave count, the
 // frequencies and weights of the octaves and their sum W are worked out here
-// (in the same IEEE operations, so to the same bits); the octaves are unrolled
-// into calls of img_noise_octave, the lattice hashing that stays C code.
+// (in the same IEEE operations, so to the same bits); the octaves come from
+// one call of img_noise_octaves, the lattice hashing that stays C code.
 llvm::Value *ShaderCode::noise(const Noise &params, V3 q, V3 *gradient) {
   ImgNoiseParams p = toNoiseParams(params);
   llvm::Value *zero = num(0);
@@ -225,27 +225,28 @@ llvm::Value *ShaderCode::noise(const Noise &params, V3 q, V3 *gradient) {
   int32_t interpolation = p.interpolation == IMG_NOISE_COSINE ? IMG_NOISE_COSINE : IMG_NOISE_LINEAR;
   int32_t blur = p.blur ? 1 : 0;
 
-  llvm::Value *out = gradient ? entryAlloca(llvm::ArrayType::get(f64_, 3)) : nullptr;
-  llvm::Value *noGradient = llvm::ConstantPointerNull::get(ptr_);
+  // All octaves in one call (four side by side on an AVX2 CPU), into e[k]
+  // and, for the gradient, g[3k …]; then the weighted sum in octave order.
+  llvm::Value *values = entryAlloca(llvm::ArrayType::get(f64_, uint64_t(octaves)));
+  llvm::Value *grads = gradient ? entryAlloca(llvm::ArrayType::get(f64_, 3 * uint64_t(octaves))) : nullptr;
+  llvm::CallInst *all = call(AbiFn::img_noise_octaves,
+                             {q.x, q.y, q.z, num(f0), llvm::ConstantInt::get(i32_, static_cast<uint32_t>(octaves)),
+                              llvm::ConstantInt::get(i32_, static_cast<uint32_t>(interpolation)),
+                              llvm::ConstantInt::get(i32_, static_cast<uint32_t>(blur)), values,
+                              grads ? grads : llvm::ConstantPointerNull::get(ptr_)});
+  all->addFnAttr(llvm::Attribute::NoUnwind);
+  all->addFnAttr(llvm::Attribute::WillReturn);
+  // It writes only its two arrays (and reads the CPU check, memory the module
+  // cannot see).
+  all->setMemoryEffects(llvm::MemoryEffects::argMemOnly() | llvm::MemoryEffects::inaccessibleMemOnly());
   llvm::Value *S = zero;
   V3 G{zero, zero, zero};
-  double W = 0, freq = f0, w = 1;
+  double W = 0, w = 1;
   for (int k = 0; k < octaves; ++k) {
-    llvm::Value *f = num(freq);
-    llvm::CallInst *e = call(AbiFn::img_noise_octave,
-                             {b.CreateFMul(q.x, f), b.CreateFMul(q.y, f), b.CreateFMul(q.z, f),
-                              llvm::ConstantInt::get(i32_, static_cast<uint32_t>(k)),
-                              llvm::ConstantInt::get(i32_, static_cast<uint32_t>(interpolation)),
-                              llvm::ConstantInt::get(i32_, static_cast<uint32_t>(blur)), out ? out : noGradient});
-    e->addFnAttr(llvm::Attribute::NoUnwind);
-    if (!out) {
-      e->setOnlyReadsMemory();   // no gradient: a pure function of its numbers
-      e->addFnAttr(llvm::Attribute::WillReturn);
-    }
+    llvm::Value *e = b.CreateLoad(f64_, b.CreateConstInBoundsGEP1_64(f64_, values, uint64_t(k)));
     S = b.CreateFAdd(S, b.CreateFMul(num(w), e));
     W = W + w;
-    if (out) G = add(G, load3(out));
-    freq = freq * 2;
+    if (grads) G = add(G, load3(b.CreateConstInBoundsGEP1_64(f64_, grads, 3 * uint64_t(k))));
     w = w * 0.5;
   }
   llvm::Value *n = b.CreateFDiv(S, num(W));

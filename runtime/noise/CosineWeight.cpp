@@ -8,6 +8,7 @@
 // 200-bit arithmetic), written in hexadecimal so that no decimal conversion
 // can change them.
 #include "runtime/noise/CosineWeight.h"
+#include "runtime/noise/CosineWeightSeries.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -15,18 +16,8 @@
 
 namespace {
 
-// a_n, n = 1 … 10.
-constexpr double kA[10] = {
-    0x1.3bd3cc9be45dep+1,  -0x1.03c1f081b5ac4p+1, 0x1.55d3c7e3cbffap-1, -0x1.e1f506891babbp-4,
-    0x1.a6d1f2a204a8cp-7,  -0x1.f9d38a3763cc3p-11, 0x1.b6e24f44b128fp-15, -0x1.20c62c2f2d7f5p-19,
-    0x1.2a0c591af8314p-24, -0x1.ef6e308d6d1c4p-30,
-};
-// b_n = 2 n a_n (rounded from the exact value, not from a_n): ds/dt = t * sum b_n t^(2n-2).
-constexpr double kB[10] = {
-    0x1.3bd3cc9be45dep+2,  -0x1.03c1f081b5ac4p+3, 0x1.005ed5ead8ffbp+2, -0x1.e1f506891babbp-1,
-    0x1.084337a542e97p-3,  -0x1.7b5ea7a98ad92p-7, 0x1.8006055c1b03dp-11, -0x1.20c62c2f2d7f5p-15,
-    0x1.4f4de43e57377p-20, -0x1.35a4de586431ap-25,
-};
+using imagin::kCosineA;
+using imagin::kCosineB;
 
 // Horner in u = t^2, highest coefficient first.
 double series(const double (&c)[10], double u) {
@@ -46,16 +37,16 @@ double clampUnit(double t) {
 
 extern "C" double img_cosine_weight(double t) {
   t = clampUnit(t);
-  if (t <= 0.5) return t * t * series(kA, t * t);
+  if (t <= 0.5) return t * t * series(kCosineA, t * t);
   double r = 1 - t;   // exact for t in [1/2, 1]
-  return 1 - r * r * series(kA, r * r);
+  return 1 - r * r * series(kCosineA, r * r);
 }
 
 extern "C" double img_cosine_weight_derivative(double t) {
   t = clampUnit(t);
   // The derivative is symmetric: s'(t) = s'(1 - t).
   double r = t <= 0.5 ? t : 1 - t;
-  return r * series(kB, r * r);
+  return r * series(kCosineB, r * r);
 }
 
 namespace imagin {
@@ -86,10 +77,10 @@ __attribute__((always_inline)) inline Weights2 weights2(__m128d t, bool derivati
   __m128d low = _mm_cmple_pd(x, _mm_set1_pd(0.5));
   __m128d r = select2(low, x, _mm_sub_pd(one, x));   // 1 - x is exact for x in [1/2, 1]
   __m128d u = _mm_mul_pd(r, r);
-  __m128d p = _mm_mul_pd(u, series2(kA, u));
+  __m128d p = _mm_mul_pd(u, series2(kCosineA, u));
   Weights2 w;
   w.s = select2(low, p, _mm_sub_pd(one, p));
-  w.ds = derivative ? _mm_mul_pd(r, series2(kB, u)) : _mm_setzero_pd();
+  w.ds = derivative ? _mm_mul_pd(r, series2(kCosineB, u)) : _mm_setzero_pd();
   return w;
 }
 } // namespace

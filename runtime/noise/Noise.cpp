@@ -4,6 +4,7 @@
 #include "runtime/noise/Noise.h"
 
 #include "runtime/noise/CosineWeight.h"
+#include "runtime/noise/NoiseOctavesAvx2.h"
 #include "runtime/scene/Scene.h"
 
 #include <cmath>
@@ -152,6 +153,44 @@ extern "C" double img_noise_octave(double X, double Y, double Z, uint32_t octave
   return e;
 }
 
+extern "C" void img_noise_octaves(double x, double y, double z, double f0, uint32_t count, int32_t interpolation,
+                                  int32_t blur, double *e, double *grad) {
+  if (count > uint32_t(kMaxOctaves)) count = kMaxOctaves;
+  double freq = f0;
+  uint32_t k = 0;
+  if (!blur && imagin::noise_avx2::available()) {
+    for (; k < count; k += 4) {
+      // A last group of fewer than four repeats its first octave's point in
+      // the spare lanes, whose results are dropped.
+      const uint32_t n = count - k < 4 ? count - k : 4;
+      double X[4], Y[4], Z[4], e4[4], g4[12];
+      for (uint32_t i = 0; i < 4; ++i) {
+        if (i < n) {
+          X[i] = x * freq;
+          Y[i] = y * freq;
+          Z[i] = z * freq;
+          freq = freq * 2;
+        } else {
+          X[i] = X[0], Y[i] = Y[0], Z[i] = Z[0];
+        }
+      }
+      if (imagin::noise_avx2::octaves4(X, Y, Z, k, interpolation == IMG_NOISE_COSINE, e4, grad ? g4 : nullptr)) {
+        for (uint32_t i = 0; i < n; ++i) {
+          e[k + i] = e4[i];
+          if (grad)
+            for (int a = 0; a < 3; ++a) grad[3 * (k + i) + a] = g4[3 * i + a];
+        }
+      } else {
+        for (uint32_t i = 0; i < n; ++i)
+          e[k + i] = img_noise_octave(X[i], Y[i], Z[i], k + i, interpolation, blur, grad ? grad + 3 * (k + i) : nullptr);
+      }
+    }
+    return;
+  }
+  for (; k < count; ++k, freq = freq * 2)
+    e[k] = img_noise_octave(x * freq, y * freq, z * freq, k, interpolation, blur, grad ? grad + 3 * k : nullptr);
+}
+
 namespace {
 
 double evaluate(double x, double y, double z, const ImgNoiseParams *p, double grad[3]) {
@@ -167,20 +206,18 @@ double evaluate(double x, double y, double z, const ImgNoiseParams *p, double gr
   int32_t blur = p->blur ? 1 : 0;
 
   // S = sum_k w_k e_k(f_k p), w_k = 2^-k, f_k = 2^k f0; W = sum_k w_k (exact).
-  double S = 0, W = 0, freq = f0, w = 1;
+  double S = 0, W = 0, w = 1;
   double G[3] = {0, 0, 0};   // sum_k grad e_k: w_k f_k = f0 for every octave
+  double e[kMaxOctaves], g[3 * kMaxOctaves];
+  img_noise_octaves(x, y, z, f0, static_cast<uint32_t>(octaves), interpolation, blur, e, grad ? g : nullptr);
   for (int k = 0; k < octaves; ++k) {
-    double g[3];
-    double e = img_noise_octave(x * freq, y * freq, z * freq, static_cast<uint32_t>(k),
-                                interpolation, blur, grad ? g : nullptr);
-    S = S + w * e;
+    S = S + w * e[k];
     W = W + w;
     if (grad) {
-      G[0] = G[0] + g[0];
-      G[1] = G[1] + g[1];
-      G[2] = G[2] + g[2];
+      G[0] = G[0] + g[3 * k];
+      G[1] = G[1] + g[3 * k + 1];
+      G[2] = G[2] + g[3 * k + 2];
     }
-    freq = freq * 2;
     w = w * 0.5;
   }
 

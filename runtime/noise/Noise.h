@@ -61,6 +61,14 @@ double img_noise_lattice_value(uint32_t i, uint32_t j, uint32_t k, uint32_t octa
 double img_noise_octave(double X, double Y, double Z, uint32_t octave, int32_t interpolation,
                         int32_t blur, double grad[3]);
 
+// Octaves 0 … count-1 (count <= 20) at once: e[k] = img_noise_octave(x * f_k,
+// y * f_k, z * f_k, k, interpolation, blur, grad ? grad + 3 k : null) with
+// f_0 = f0 and f_{k+1} = f_k * 2, to the same bits. On a CPU with AVX2 four
+// octaves run side by side, one per lane, in the same IEEE operations
+// (NoiseOctavesAvx2.cpp); elsewhere, and for blurred noise, one at a time.
+void img_noise_octaves(double x, double y, double z, double f0, uint32_t count, int32_t interpolation,
+                       int32_t blur, double *e, double *grad);
+
 #ifdef __cplusplus
 }
 
