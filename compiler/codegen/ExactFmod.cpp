@@ -25,6 +25,11 @@
 // guard and calls the library. No fast-math flag is used: fma is one
 // correctly rounded operation (LLVM keeps llvm.fma, a hardware instruction or
 // the C library's correctly rounded fma).
+// 5. A constant divisor y = ±2^k, -1022 <= k <= 1023 (the common `% 2`). Then
+//    x / y is exact, or below 2^-1022 in magnitude (|x| < |y|): either way
+//    |fl(x / y)| never rounds up across an integer, q = n, and step 3's
+//    correction never fires, so it is left out: t = fma(-q, y, x) = r, and
+//    step 4's copysign remains. The guard is unchanged.
 #include "compiler/codegen/ExactFmod.h"
 
 #include <llvm/IR/Constants.h>
@@ -32,9 +37,23 @@
 #include <llvm/IR/Intrinsics.h>
 #include <llvm/IR/MDBuilder.h>
 
+#include <cmath>
 #include <limits>
 
 namespace imagin::codegen {
+
+namespace {
+// A constant ±2^k with -1022 <= k <= 1023: division by it is exact (step 5).
+bool isExactDivisor(llvm::Value *y) {
+  auto *c = llvm::dyn_cast<llvm::ConstantFP>(y);
+  if (!c) return false;
+  double d = c->getValueAPF().convertToDouble();
+  if (!std::isfinite(d) || d == 0) return false;
+  int e = 0;
+  double m = std::frexp(std::fabs(d), &e);   // |d| = m 2^e, m in [1/2, 1)
+  return m == 0.5 && e - 1 >= -1022 && e - 1 <= 1023;
+}
+} // namespace
 
 llvm::Value *emitExactFmod(llvm::IRBuilder<> &b, llvm::Value *x, llvm::Value *y, llvm::Function *libraryFmod) {
   llvm::LLVMContext &ctx = b.getContext();
@@ -55,11 +74,14 @@ llvm::Value *emitExactFmod(llvm::IRBuilder<> &b, llvm::Value *x, llvm::Value *y,
   b.SetInsertPoint(fast);
   llvm::Value *n = b.CreateUnaryIntrinsic(llvm::Intrinsic::trunc, q);
   llvm::Value *t = b.CreateIntrinsic(llvm::Intrinsic::fma, {f64}, {b.CreateFNeg(n), y, x});
-  // t overshot when it is nonzero with the sign opposite to x's.
-  llvm::Value *xNegative = b.CreateFCmpOLT(x, num(0));
-  llvm::Value *overshot = b.CreateSelect(xNegative, b.CreateFCmpOGT(t, num(0)), b.CreateFCmpOLT(t, num(0)));
-  llvm::Value *step = b.CreateBinaryIntrinsic(llvm::Intrinsic::copysign, absY, x);
-  llvm::Value *r = b.CreateSelect(overshot, b.CreateFAdd(t, step), t);
+  llvm::Value *r = t;
+  if (!isExactDivisor(y)) {
+    // t overshot when it is nonzero with the sign opposite to x's.
+    llvm::Value *xNegative = b.CreateFCmpOLT(x, num(0));
+    llvm::Value *overshot = b.CreateSelect(xNegative, b.CreateFCmpOGT(t, num(0)), b.CreateFCmpOLT(t, num(0)));
+    llvm::Value *step = b.CreateBinaryIntrinsic(llvm::Intrinsic::copysign, absY, x);
+    r = b.CreateSelect(overshot, b.CreateFAdd(t, step), t);
+  }
   llvm::Value *fastResult = b.CreateBinaryIntrinsic(llvm::Intrinsic::copysign, r, x);
   b.CreateBr(done);
 

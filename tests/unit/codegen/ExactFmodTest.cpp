@@ -135,5 +135,71 @@ TEST(ExactFmod, RandomBitPatterns) {
   expectAllMatch(pairs);
 }
 
+// A constant power-of-two divisor compiles without the overshoot correction
+// (ExactFmod.cpp, step 5): `x % d` and mod(x, d) with d folded into the code,
+// against fmod on adversarial and random x; 3 and 0.1 as controls that keep
+// the general path.
+TEST(ExactFmod, ConstantDivisors) {
+  const double divisors[] = {2, -2, 0.5, 1, 8, -0.25, 0x1p-1000, 0x1p1000, 0x1p-1022, 0x1p1023, 3, 0.1};
+  ir::Module m;
+  ir::FuncId main = ir::addFunction(m, "main", ir::FunctionKind::Script);
+  ir::IRBuilder(m, main).ret();
+  m.entry = main;
+  std::vector<std::pair<ir::FuncId, ir::FuncId>> fns;
+  for (double d : divisors) {
+    ir::FuncId op = ir::addFunction(m, "percent", ir::FunctionKind::UserFunction, {"x", "y", "z"});
+    {
+      ir::IRBuilder b(m, op);
+      b.ret(b.binary(ir::Opcode::Mod, b.loadLocal(0), b.constant(d)));
+    }
+    ir::FuncId fn = ir::addFunction(m, "modfn", ir::FunctionKind::UserFunction, {"x", "y", "z"});
+    {
+      ir::IRBuilder b(m, fn);
+      b.ret(b.math(ir::MathFn::Mod, {b.loadLocal(0), b.constant(d)}));
+    }
+    fns.push_back({op, fn});
+  }
+  CompileInput in;
+  in.module = &m;
+  in.clockDependent = true;
+  std::string error;
+  auto jit = jitCompile(in, CodegenOptions{}, error);
+  ASSERT_TRUE(jit) << error;
+  const ShaderTable &t = *jit->descriptor().shaders;
+
+  const double inf = std::numeric_limits<double>::infinity();
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> mag(-80, 80), unit(-1, 1);
+  for (size_t k = 0; k < fns.size(); ++k) {
+    const double d = divisors[k];
+    std::vector<double> xs = {0.0, -0.0, inf, -inf, std::numeric_limits<double>::quiet_NaN(),
+                              std::numeric_limits<double>::denorm_min(), -std::numeric_limits<double>::denorm_min(),
+                              std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()};
+    for (double q : {0.0, 1.0, 2.0, 3.0, 1e6, 0x1p51, 0x1p52, 0x1p53, 0x1p60, 1e300})
+      for (double sx : {1.0, -1.0}) {
+        double x = sx * q * std::fabs(d);
+        if (!std::isfinite(x)) continue;
+        double lo = x, hi = x;
+        for (int i = 0; i < 4; ++i) {
+          xs.push_back(lo);
+          xs.push_back(hi);
+          lo = std::nextafter(lo, -inf);
+          hi = std::nextafter(hi, inf);
+        }
+      }
+    for (int i = 0; i < 200000; ++i)
+      xs.push_back(i % 2 ? fromBits(rng()) : unit(rng) * std::exp2(mag(rng)) * std::fabs(d));
+    ImgUserFn percent = t.user_functions[fns[k].first], modfn = t.user_functions[fns[k].second];
+    size_t failures = 0;
+    for (double x : xs) {
+      double want = expected(x, d), a = percent(x, 0, 0, nullptr), b = modfn(x, 0, 0, nullptr);
+      if ((bitsOf(a) != bitsOf(want) || bitsOf(b) != bitsOf(want)) && ++failures <= 10)
+        ADD_FAILURE() << std::hexfloat << "fmod(" << x << ", " << d << ") = " << want << ", compiled % " << a
+                      << ", compiled mod() " << b;
+    }
+    EXPECT_EQ(failures, 0u) << "divisor " << d << " of " << xs.size();
+  }
+}
+
 } // namespace
 } // namespace imagin::test
