@@ -168,8 +168,9 @@ struct Checked {
 };
 
 void checkTree(const Object &tree, RandomTrees &r, Checked &checked) {
+  const std::vector<Object> objects{tree};   // the leaves refer to them: they must outlive g
   SceneGeometry g;
-  g.build({tree}, {});
+  g.build(objects, {});
   if (g.topLevelCount() != 1) return;   // an intersection of disjoint operands: nothing built
   const GeoNode &node = g.topLevelNode(0);
   ++checked.trees;
@@ -179,13 +180,14 @@ void checkTree(const Object &tree, RandomTrees &r, Checked &checked) {
     double lo, hi;
     r.range(lo, hi);
     Reference ref{g.ownLeaves()};
-    SpanList full = ref.spans(tree, ray);
+    SpanList full = ref.spans(objects[0], ray);
     ASSERT_EQ(ref.next, g.ownLeaves().size());
 
     // The whole line: the full list itself.
     SpanList whole;
     node.spans(ray, whole);
-    ASSERT_EQ(boundariesIn(whole.data(), whole.size(), -kInf, kInf), boundariesIn(full.data(), full.size(), -kInf, kInf));
+    ASSERT_EQ(boundariesIn(whole.data(), whole.size(), -kInf, kInf), boundariesIn(full.data(), full.size(), -kInf, kInf))
+        << "tree " << checked.trees << " ray " << k << " leaves " << g.ownLeaves().size() << " kind " << int(tree.kind);
 
     // Clipped: the same boundaries in [lo, hi], every kept interval touching it,
     // and what was below the stack's top left alone.
@@ -258,8 +260,9 @@ TEST(CsgClippedQuery, OperandOutsideTheSegmentIsNotNeeded) {
   // box - sphere, queried on a segment that ends before the sphere: the
   // box's entry is found, and the segment's spans are only the box's.
   Object d = csg(Object::Kind::Difference, box({0, 0, 0}, 4, 1, 1), sphere({3.5, 0.5, 0.5}, 0.4));
+  const std::vector<Object> objects{d};
   SceneGeometry g;
-  g.build({d}, {});
+  g.build(objects, {});
   ASSERT_EQ(g.topLevelCount(), 1u);
   const GeoNode &node = g.topLevelNode(0);
   Ray ray{{-1, 0.5, 0.5}, {1, 0, 0}};
