@@ -23,9 +23,7 @@ int cubicInInterval(const double *c, double t0, double t1, double *roots, bool &
   if (b.variations == 0) return 0;
   if (b.variations == 1) {
     bool converged = true;
-    const double floorWidth = kEps * std::max(std::fabs(t0), std::fabs(t1));
-    roots[0] = monotoneRoot<3>(c, t0, t1, b.first, b.last, b.first > 0 ? 1 : -1, floorWidth, converged,
-                          b.crossing);
+    roots[0] = bernsteinRoot(c, t0, t1, b, converged);
     if (!converged) trusted = false;
     return 1;
   }

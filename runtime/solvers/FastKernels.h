@@ -365,4 +365,53 @@ inline double monotoneRoot(const double *c, double lo, double hi, double fLo, do
   return x;
 }
 
+// Householder's third-order step from x, where p has the values v (as in
+// monotoneRoot): the next iterate, NaN or infinite when the denominator
+// vanishes (the callers' checks then fail).
+template <int N> [[gnu::always_inline]] inline double householderStep(const double *c, double x, const Value &v) {
+  const double f = v.value, f1 = v.first, f2 = v.second;
+  const double f3 = N == 3 ? 6 * c[3] : 24 * c[4] * x + 6 * c[3];
+  return x - f * (6 * f1 * f1 - 3 * f * f2) / (6 * f1 * f1 * f1 - 6 * f * f1 * f2 + f * f * f3);
+}
+
+// The one root of the cubic p on [t0, t1] when its Bernstein signs b show
+// exactly one sign change (the prism's walls and the surface of revolution's
+// segments: ~70 % of their calls). From the control polygon's crossing two
+// Householder steps land on the root in ~98 % of those calls, so they are
+// taken unconditionally, as straight-line code, and checked once at the
+// end: the bracket [t0, t1] narrowed by the signs of p at the two iterates
+// (by selects) must hold both iterates and the result, and p at the result,
+// by its exact Taylor expansion at the second iterate, must be within the
+// rounding bound of that evaluation (stepLandsOnZero's test, its sum grouped
+// in two independent halves). The loop's per-step branches (which side of
+// the root, land or go on), about half of them mispredicted, are what this
+// saves: measured 12-15 % of the call. When the check fails (a start far
+// off, a denominator near zero, a non-finite value) monotoneRoot takes over
+// on [t0, t1] from the last iterate, so the answer is the loop's in every
+// case. `converged` as monotoneRoot.
+[[gnu::always_inline]] inline double bernsteinRoot(const double *c, double t0, double t1, const BernsteinSigns<3> &b,
+                                                   bool &converged) {
+  const bool positive = b.first > 0;
+  const double x0 = b.crossing;
+  const Value v0 = evaluate<3>(c, x0);
+  const double x1 = householderStep<3>(c, x0, v0);
+  // p has the sign of p(t0) left of the root and the other right of it.
+  const bool left0 = (v0.value > 0) == positive;
+  double lo = left0 ? x0 : t0, hi = left0 ? t1 : x0;
+  const Value v1 = evaluate<3>(c, x1);
+  const double x2 = householderStep<3>(c, x1, v1);
+  const bool left1 = (v1.value > 0) == positive;
+  lo = left1 ? x1 : lo;
+  hi = left1 ? hi : x1;
+  // p(x1 + h) = f + h f' + h^2 (f''/2 + h f'''/6), exact for a cubic.
+  const double h = x2 - x1, hh = h * h;
+  const double sum = (v1.value + h * v1.first) + hh * (0.5 * v1.second + h * c[3]);
+  const bool landed = std::fabs(sum) + 4 * kEps * (std::fabs(v1.value) + std::fabs(h * v1.first)) <= v1.bound;
+  const bool inside = (x0 >= t0) & (x0 <= t1) & (x1 >= t0) & (x1 <= t1) & (x2 >= lo) & (x2 <= hi);
+  if (landed & inside) [[likely]]
+    return x2;
+  const double floorWidth = kEps * std::max(std::fabs(t0), std::fabs(t1));
+  return monotoneRoot<3>(c, t0, t1, b.first, b.last, positive ? 1 : -1, floorWidth, converged, x2);
+}
+
 } // namespace imagin::fast

@@ -128,9 +128,13 @@ bool settledByBernstein(const double *c, double t0, double t1, double *root, boo
   }
   if (b.variations != 1) return false;
   bool converged = true;
-  const double floorWidth = kEps * std::max(std::fabs(t0), std::fabs(t1));
-  *root = monotoneRoot<N>(c, t0, t1, b.first, b.last, b.first > 0 ? 1 : -1, floorWidth, converged,
-                          b.crossing);
+  if constexpr (N == 3) {
+    *root = bernsteinRoot(c, t0, t1, b, converged);
+  } else {
+    const double floorWidth = kEps * std::max(std::fabs(t0), std::fabs(t1));
+    *root = monotoneRoot<N>(c, t0, t1, b.first, b.last, b.first > 0 ? 1 : -1, floorWidth, converged,
+                            b.crossing);
+  }
   trusted = converged;
   count = converged ? 1 : 0;
   return true;
