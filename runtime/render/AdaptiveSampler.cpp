@@ -177,8 +177,12 @@ void renderAdaptive(const CameraModel &camera, const Integrator &integrator, con
     // After round 0 only, the contrast with the neighbours stands in for
     // the samples a pixel has not yet taken (adaptiveEdgeError); later its
     // own halves decide, so a real edge does not force sppMax.
+    // A first round of 8 or more samples (the default) has halves of 4 that
+    // straddle an edge well enough on their own; there the contrast term
+    // only chased noise between neighbours: on soft_dof_fog it raised the
+    // time to uniform 64's RMSE from 0.43-0.49 to 0.55 of uniform's.
     std::vector<float> edge;
-    if (round == 0) {
+    if (round == 0 && firstRound < kAdaptiveFirstRound) {
       std::vector<Color> mean(pixels);
       for (size_t p = 0; p < pixels; ++p) mean[p] = sum[p] / double(count[p]);
       edge = adaptiveEdgeError(mean, width, height, firstRound);

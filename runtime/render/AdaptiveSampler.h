@@ -30,7 +30,10 @@
 // scene (bench/scale/adaptive_bench), a relative error (eps = 0.1 or 0.3)
 // chased the darker pixels and took 20% more time for the same RMSE.
 //
-// The edge estimate (round 0 only). A small first round often misses an
+// The edge estimate (round 0 only, and only for a first round below the
+// default 8: from 8 samples the halves see an edge themselves, and on the
+// soft-shadow/depth-of-field/fog bench scene the term made adaptive sampling
+// reach uniform 64's RMSE in 0.55 of its time instead of 0.43-0.49). A small first round often misses an
 // edge: with 2 samples, one in each half of the pixel, an edge cutting off a
 // quarter of it is missed half the time, and e is then 0. The neighbours see
 // it: an edge between two pixels lies in one of them. After round 0 a pixel
