@@ -14,19 +14,9 @@ namespace {
 
 using namespace fast;
 
-int cubicInInterval(const double *c, double t0, double t1, double *roots, bool &trusted) {
-  // The Bernstein signs settle most calls in a few dozen flops, before the
-  // square root and the evaluations at the critical points: no root, or
-  // exactly one (refined on the whole interval, where it is the only sign
-  // change).
-  const BernsteinSigns<3> b = bernsteinSigns<3>(c, t0, t1);
-  if (b.variations == 0) return 0;
-  if (b.variations == 1) {
-    bool converged = true;
-    roots[0] = bernsteinRoot(c, t0, t1, b, converged);
-    if (!converged) trusted = false;
-    return 1;
-  }
+// The calls the Bernstein signs do not settle (two or three variations, or
+// a coefficient within rounding): by the critical points.
+int cubicByPieces(const double *c, double t0, double t1, double *roots, bool &trusted) {
   // Critical points: p'(t) = 3 c3 t^2 + 2 c2 t + c1 = A t^2 + 2 B t + C, whose
   // quarter discriminant B^2 - A C is Kahan's with (a, b, c) = (A, 2B, C) / 4.
   const double A = 3 * c[3], B = c[2], C = c[1];
@@ -70,11 +60,45 @@ int cubicInInterval(const double *c, double t0, double t1, double *roots, bool &
   return n;
 }
 
+int cubicInInterval(const double *c, double t0, double t1, double *roots, bool &trusted) {
+  // The Bernstein signs settle most calls in a few dozen flops, before the
+  // square root and the evaluations at the critical points: no root, or
+  // exactly one (refined on the whole interval, where it is the only sign
+  // change).
+  const BernsteinSigns<3> b = bernsteinSigns<3>(c, t0, t1);
+  if (b.variations == 0) return 0;
+  if (b.variations == 1) {
+    bool converged = true;
+    roots[0] = bernsteinRoot(c, t0, t1, b, converged);
+    if (!converged) trusted = false;
+    return 1;
+  }
+  return cubicByPieces(c, t0, t1, roots, trusted);
+}
+
 } // namespace
 
 int solveFastCubicInInterval(const double *coeffs, double t0, double t1, double *roots, bool *trusted) {
+  // The ends' order (a reversed interval would read as its mirror) and the
+  // leading coefficient first; finiteness is proven by the Bernstein signs
+  // when they settle the call (FastKernels.h), checked only when they do not.
+  if (!(t0 <= t1) || coeffs[3] == 0) {
+    *trusted = false;
+    return 0;
+  }
+  const BernsteinSigns<3> b = bernsteinSigns<3>(coeffs, t0, t1);
+  if (b.variations == 0) {
+    *trusted = true;
+    return 0;
+  }
+  if (b.variations == 1) {
+    bool converged = true;
+    roots[0] = bernsteinRoot(coeffs, t0, t1, b, converged);
+    *trusted = converged;
+    return converged ? 1 : 0;
+  }
   bool good = fastInputUsable<3>(coeffs, t0, t1);
-  const int n = good ? cubicInInterval(coeffs, t0, t1, roots, good) : 0;
+  const int n = good ? cubicByPieces(coeffs, t0, t1, roots, good) : 0;
   *trusted = good;
   return good ? n : 0;
 }

@@ -272,6 +272,12 @@ template <int N> [[gnu::always_inline]] inline BernsteinSigns<N> bernsteinSigns(
   return out;
 }
 
+// Certain signs also prove the input finite: a NaN or an infinity among the
+// coefficients or the ends reaches every coefficient or the bound (NaN, or
+// an infinite bound no coefficient can exceed), so the degree-specific entry
+// points run this before their input check, which only the calls it does not
+// settle need.
+//
 // The cubic's version (the prism's walls and the surface of revolution's
 // segments), lean: the Taylor coefficients at t0 as three independent Horner
 // chains, one rounding bound for all four Bernstein coefficients, and the

@@ -154,6 +154,8 @@ int quadraticFirst(double a, double b, double c, double t0, double t1, double *r
   return 1;
 }
 
+int cubicWalk(const double *c, double t0, double t1, double *root, bool &trusted, const BernsteinSigns<3> &b);
+
 int cubicFirst(const double *c, double t0, double t1, double *root, bool &trusted) {
   // The Bernstein signs settle most calls in a dozen flops: none (a bound
   // crossed without meeting the surface, a third of the surface of
@@ -161,6 +163,11 @@ int cubicFirst(const double *c, double t0, double t1, double *root, bool &truste
   int settled = 0;
   BernsteinSigns<3> b;
   if (settledByBernstein<3>(c, t0, t1, root, trusted, settled, b)) return settled;
+  return cubicWalk(c, t0, t1, root, trusted, b);
+}
+
+// The calls the Bernstein signs b do not settle: the walk over the pieces.
+int cubicWalk(const double *c, double t0, double t1, double *root, bool &trusted, const BernsteinSigns<3> &b) {
   FirstRootWalk<3> walk;
   if (!startWalk(walk, c, t0, t1, b)) return finish(walk, root, trusted);
   // Critical points: the roots of p' = A t^2 + 2 B t + C.
@@ -264,8 +271,22 @@ int quarticFirst(const double *c, double t0, double t1, double *root, bool &trus
 } // namespace
 
 int solveFirstFastCubicInInterval(const double *coeffs, double t0, double t1, double *root, bool *trusted) {
-  bool good = fastInputUsable<3>(coeffs, t0, t1);
-  const int n = good ? cubicFirst(coeffs, t0, t1, root, good) : 0;
+  // As solveFastCubicInInterval: the ends' order and the leading coefficient
+  // first, finiteness proven by the Bernstein signs when they settle the
+  // call and checked only when they do not.
+  if (!(t0 <= t1) || coeffs[3] == 0) {
+    *trusted = false;
+    return 0;
+  }
+  bool good = true;
+  int settled = 0;
+  BernsteinSigns<3> b;
+  if (settledByBernstein<3>(coeffs, t0, t1, root, good, settled, b)) {
+    *trusted = good;
+    return good ? settled : 0;
+  }
+  good = fastInputUsable<3>(coeffs, t0, t1);
+  const int n = good ? cubicWalk(coeffs, t0, t1, root, good, b) : 0;
   *trusted = good;
   return good ? n : 0;
 }
