@@ -226,7 +226,15 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
   Vec3 behind = p - facing * eps;
 
   // Metallicity tints every reflection but the Fresnel one of transparency.
-  double metal = std::clamp(m.metallicity * powSafe(cosV, m.metallicityAngular), 0.0, 1.0);
+  // With no metallicity and a non-negative exponent the power is in [0, 1]
+  // and the product +0: the pow (a few percent of a render) is skipped, not
+  // approximated.
+  double metal = m.metallicity == 0 && m.metallicityAngular >= 0
+                     ? 0.0
+                     : std::clamp(m.metallicity * powSafe(cosV, m.metallicityAngular), 0.0, 1.0);
+  // Likewise a black specular colour with an exponent in [0, 1e6] (the
+  // power of a cosine is then finite) adds nothing.
+  const bool specular = !(m.specular == Color{0, 0, 0} && m.brightness >= 0 && m.brightness <= 1e6);
   Color tint = Color{1, 1, 1} * (1 - metal) + tex * metal;
 
   Color c{0, 0, 0};
@@ -251,9 +259,13 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
       Color t = geometry_.transmittance({outside, ls.toLight}, 0, ls.distance);
       if (maxComponent(t) <= 0) continue;
       Color li_ = ls.radiance * t;
-      Vec3 r = reflect(-ls.toLight, ns);
-      double spec = powSafe(std::fmax(0.0, dot(r, v)), m.brightness);
-      sum += (diffuse * nl + m.specular * tint * spec) * li_;
+      Color lit = diffuse * nl;
+      if (specular) {
+        Vec3 r = reflect(-ls.toLight, ns);
+        double spec = powSafe(std::fmax(0.0, dot(r, v)), m.brightness);
+        lit = lit + m.specular * tint * spec;
+      }
+      sum += lit * li_;
     }
     c += sum / double(count);
   }
@@ -261,12 +273,16 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
   if (depth >= options_.maxDepth) return c;
 
   // Mirror reflection.
+  // (A black reflection colour with a non-negative exponent gives kr = 0,
+  // which the cutoff drops: it is not computed.)
   if constexpr ((F & kTraceReflection) != 0) {
-    Color kr = m.reflection * tint * powSafe(1 - cosV, m.angularReflectivity);
-    double wr = weight * maxComponent(kr);
-    if (wr > kCutoff) {
-      Ray r{outside, normalize(reflect(ray.dir, ns))};
-      c += kr * trace<F>(r, depth + 1, wr, medium, ctx);
+    if (!(m.reflection == Color{0, 0, 0} && m.angularReflectivity >= 0)) {
+      Color kr = m.reflection * tint * powSafe(1 - cosV, m.angularReflectivity);
+      double wr = weight * maxComponent(kr);
+      if (wr > kCutoff) {
+        Ray r{outside, normalize(reflect(ray.dir, ns))};
+        c += kr * trace<F>(r, depth + 1, wr, medium, ctx);
+      }
     }
   }
 

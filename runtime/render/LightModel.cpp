@@ -43,7 +43,9 @@ LightModel::LightModel(const Light &light) : light_(light) {
 
 double LightModel::fade(double intensity, double d, double f, double k) {
   if (!(f > 0)) return intensity;
-  double r = std::pow(d / f, k);
+  // pow(x, 1) is x exactly (the true result is a double, and the C
+  // library's pow is within one ulp); fade_pow 1 is the common case.
+  double r = k == 1 ? d / f : std::pow(d / f, k);
   double v = 2 * intensity / (1 + r);
   return std::isfinite(v) ? v : 0;
 }
