@@ -7,6 +7,7 @@ add_executable(solvers_tests
   RootSolverTest.cpp
   FastIntervalTest.cpp
   FirstRootTest.cpp
-  EntryPointsTest.cpp)
+  EntryPointsTest.cpp
+  BernsteinRootTest.cpp)
 target_link_libraries(solvers_tests PRIVATE imagin_math GTest::gtest_main)
 gtest_discover_tests(solvers_tests)
