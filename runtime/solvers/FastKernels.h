@@ -382,19 +382,20 @@ template <int N> [[gnu::always_inline]] inline double householderStep(const doub
 
 // The one root of the cubic p on [t0, t1] when its Bernstein signs b show
 // exactly one sign change (the prism's walls and the surface of revolution's
-// segments: ~70 % of their calls). From the control polygon's crossing two
-// Householder steps land on the root in ~98 % of those calls, so they are
+// segments: 40-70 % of their calls). From the control polygon's crossing two
+// Householder steps land on the root in ~95 % of those calls, so they are
 // taken unconditionally, as straight-line code, and checked once at the
 // end: the bracket [t0, t1] narrowed by the signs of p at the two iterates
 // (by selects) must hold both iterates and the result, and p at the result,
 // by its exact Taylor expansion at the second iterate, must be within the
 // rounding bound of that evaluation (stepLandsOnZero's test, its sum grouped
-// in two independent halves). The loop's per-step branches (which side of
-// the root, land or go on), about half of them mispredicted, are what this
-// saves: measured 12-15 % of the call. When the check fails (a start far
-// off, a denominator near zero, a non-finite value) monotoneRoot takes over
-// on [t0, t1] from the last iterate, so the answer is the loop's in every
-// case. `converged` as monotoneRoot.
+// in two independent halves). What this saves is the loop's per-step
+// branches (which side of the root an iterate fell: data-dependent, hard to
+// predict; land or go on): measured 52 -> 42 ns per one-root call of the
+// prism. When the check fails (a start far off, a denominator near zero, a
+// non-finite value) monotoneRoot takes over on [t0, t1] from the last
+// iterate, so every answer passes the loop's own acceptance test (a
+// pseudo-zero inside the bracket). `converged` as monotoneRoot.
 [[gnu::always_inline]] inline double bernsteinRoot(const double *c, double t0, double t1, const BernsteinSigns<3> &b,
                                                    bool &converged) {
   const bool positive = b.first > 0;
