@@ -518,29 +518,37 @@ class Bench:
         self.run_adaptive(scene, info, ref)
 
     def run_adaptive(self, scene, info, ref):
-        """--jit over the adaptive ladder (adaptive_args): mode jit-adaptive,
-        spp the most a pixel may take, error_target E."""
+        """--jit, and the executable when there is one, over the adaptive
+        ladder (adaptive_args): modes jit-adaptive and exe-adaptive, spp the
+        most a pixel may take, error_target E."""
         name = scene["name"]
         w, h = self.args.size
+        runs = [("jit-adaptive", None)]
+        if info.get("exe"):
+            runs.append(("exe-adaptive", info["exe"]))
         for e in self.args.adaptive_ladder:
-            out = os.path.join(self.pictures, "%s-jit-adaptive-e%g.png" % (name, e))
-            cmd = self.jit_cmd(scene, out, 1, self.args.seed, extra=adaptive_args(e))
-            r = run_measured(cmd, timeout=self.args.timeout)
-            if not self.product(r, "jit-adaptive %s E %g" % (name, e)):
-                continue
-            m = compare(self.tools, out, ref, self.failures) or {}
-            startup = info.get("jit_startup_s")
-            render_s = None
-            if startup is not None and r.wall - startup > 0.02 * r.wall + 0.005:
-                render_s = r.wall - startup   # only a difference well above the timing noise
-            self.add_row(scene=name, mode="jit-adaptive", spp=ADAPTIVE_SPP_MAX, error_target=e,
-                         width=w, height=h, threads=self.args.threads or os.cpu_count(),
-                         wall_s=r.wall, compile_s=startup, render_s=render_s,
-                         render_estimated=render_s is not None, peak_rss_mb=r.maxrss_kb / 1024.0,
-                         rmse=m.get("rmse"), relmse=m.get("relmse"), flip=m.get("flip"),
-                         flip_max=m.get("flip_max"), worst=m.get("worst"), over_k=m.get("over_k"))
-            print("  %-11s E %-7g %8.3f s  rmse %-10s flip %s" % (
-                "adaptive", e, r.wall, fmt(m.get("rmse")), fmt(m.get("flip"))), flush=True)
+            for mode, exe in runs:
+                out = os.path.join(self.pictures, "%s-%s-e%g.png" % (name, mode, e))
+                if exe:
+                    cmd = [exe, "-o", out] + scene["render_args"] + self.render_common(1, self.args.seed) + adaptive_args(e)
+                else:
+                    cmd = self.jit_cmd(scene, out, 1, self.args.seed, extra=adaptive_args(e))
+                r = run_measured(cmd, timeout=self.args.timeout)
+                if not self.product(r, "%s %s E %g" % (mode, name, e)):
+                    continue
+                m = compare(self.tools, out, ref, self.failures) or {}
+                startup = info.get("exe_startup_s" if exe else "jit_startup_s")
+                render_s = None
+                if startup is not None and r.wall - startup > 0.02 * r.wall + 0.005:
+                    render_s = r.wall - startup   # only a difference well above the timing noise
+                self.add_row(scene=name, mode=mode, spp=ADAPTIVE_SPP_MAX, error_target=e,
+                             width=w, height=h, threads=self.args.threads or os.cpu_count(),
+                             wall_s=r.wall, compile_s=startup, render_s=render_s,
+                             render_estimated=render_s is not None, peak_rss_mb=r.maxrss_kb / 1024.0,
+                             rmse=m.get("rmse"), relmse=m.get("relmse"), flip=m.get("flip"),
+                             flip_max=m.get("flip_max"), worst=m.get("worst"), over_k=m.get("over_k"))
+                print("  %-12s E %-7g %8.3f s  rmse %-10s flip %s" % (
+                    mode, e, r.wall, fmt(m.get("rmse")), fmt(m.get("flip"))), flush=True)
 
     # -- the race against POV-Ray
 
@@ -628,13 +636,15 @@ class Bench:
                 return mode, t, how
 
             modes = dict(jit=reach("uniform", ours("jit")), jit_adaptive=reach("adaptive", ours("jit-adaptive")),
-                         exe=reach("uniform", ours("exe")), povray=reach("uniform", pov_points),
-                         povray_adaptive=reach("adaptive", pov_adaptive))
+                         exe=reach("uniform", ours("exe")), exe_adaptive=reach("adaptive", ours("exe-adaptive")),
+                         povray=reach("uniform", pov_points), povray_adaptive=reach("adaptive", pov_adaptive))
             best_ours = race_best([modes["jit"], modes["jit_adaptive"]])
+            best_exe = race_best([modes["exe"], modes["exe_adaptive"]])
             best_pov = race_best([modes["povray"], modes["povray_adaptive"]])
             ratio = best_pov[1] / best_ours[1] if best_ours[1] and best_pov[1] else None
-            self.race.append(dict(scene=scene["name"], imaginc=best_ours, exe=modes["exe"], povray=best_pov,
-                                  modes=modes, ratio=ratio))
+            exe_ratio = best_pov[1] / best_exe[1] if best_exe[1] and best_pov[1] else None
+            self.race.append(dict(scene=scene["name"], imaginc=best_ours, exe=best_exe, povray=best_pov,
+                                  modes=modes, ratio=ratio, exe_ratio=exe_ratio))
 
     def povray_reference(self, scene, pov, work, quality, size):
         """POV-Ray's converged picture of a scene, kept in bench/.cache/ under
@@ -728,7 +738,7 @@ class Bench:
         made = []
         for scene in sorted({r["scene"] for r in self.rows}):
             series = []
-            for mode in ("jit", "jit-adaptive", "exe", "jit-generic", "povray", "povray-adaptive"):
+            for mode in ("jit", "jit-adaptive", "exe", "exe-adaptive", "jit-generic", "povray", "povray-adaptive"):
                 pts = [(r["wall_s"], r["rmse"], r["flip"], r["spp"]) for r in self.rows
                        if r["scene"] == scene and r["mode"] == mode and r.get("rmse")]
                 if pts:
@@ -776,7 +786,7 @@ class Bench:
         for r in self.rows:
             render = fmt(r.get("render_s"), 3) + ("*" if r.get("render_estimated") else "")
             spp = r["spp"]
-            if r["mode"] == "jit-adaptive":
+            if r["mode"] in ("jit-adaptive", "exe-adaptive"):
                 spp = "%d-%d, E %g" % (ADAPTIVE_SPP_MIN, r["spp"], r["error_target"])
             elif r["mode"] == "povray-adaptive":
                 spp = "+AM2 +R%d +A%g" % (r["povray_quality"], r["error_target"])
@@ -826,26 +836,29 @@ class Bench:
             add("")
             add("Each renderer's best time over its sampling modes (uniform ladder or adaptive ladder):")
             add("")
-            add("| scene | imaginc --jit s | from | executable s | from | POV-Ray s | from | POV-Ray / imaginc --jit |")
-            add("| --- | ---: | --- | ---: | --- | ---: | --- | ---: |")
+            add("| scene | imaginc --jit s | from | executable s | from | POV-Ray s | from | POV-Ray / imaginc --jit "
+                "| POV-Ray / executable |")
+            add("| --- | ---: | --- | ---: | --- | ---: | --- | ---: | ---: |")
 
             def cell(c):
                 mode, t, how = c
                 return fmt(t, 3), ("%s, %s" % (mode, how)) if t else "not reached"
 
             for r in self.race:
-                add("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                    (r["scene"],) + cell(r["imaginc"]) + cell(r["exe"]) + cell(r["povray"]) + (fmt(r["ratio"], 3),)))
+                add("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                    (r["scene"],) + cell(r["imaginc"]) + cell(r["exe"]) + cell(r["povray"]) +
+                    (fmt(r["ratio"], 3), fmt(r.get("exe_ratio"), 3))))
             add("")
             add("Every mode's time (s) to RMSE %.2f:" % RACE_TARGET_RMSE)
             add("")
-            add("| scene | imaginc uniform | imaginc adaptive | executable uniform | POV-Ray uniform | POV-Ray adaptive |")
-            add("| --- | ---: | ---: | ---: | ---: | ---: |")
+            add("| scene | imaginc uniform | imaginc adaptive | executable uniform | executable adaptive "
+                "| POV-Ray uniform | POV-Ray adaptive |")
+            add("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
             for r in self.race:
                 m = r["modes"]
                 add("| %s | %s |" % (r["scene"], " | ".join(
                     "%s%s" % (fmt(m[k][1], 3), " (extrapolated)" if m[k][2] == "extrapolated" else "")
-                    for k in ("jit", "jit_adaptive", "exe", "povray", "povray_adaptive"))))
+                    for k in ("jit", "jit_adaptive", "exe", "exe_adaptive", "povray", "povray_adaptive"))))
             add("")
             add("Times are whole commands (imaginc --jit: compiling included; the executable: rendering only; "
                 "POV-Ray: parsing included), interpolated in log-log between the ladder's rungs "
