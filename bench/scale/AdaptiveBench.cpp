@@ -16,7 +16,7 @@
 // ladder of E at --spp-max 64, with what the decision rule missed
 // (firstRoundStudy), against uniform 1 … 16 spp.
 //
-//   adaptive_bench [--scene FILE] [--size WxH] [--ref-spp N] [--threads T] [--quick] [--first-round]
+//   adaptive_bench [--scene FILE] [--size WxH] [--ref-spp N] [--threads T] [--quick] [--first-round] [--spp-min N]
 #include "compiler/frontend/Frontend.h"
 #include "compiler/lower/Lower.h"
 #include "ir/eval/Evaluator.h"
@@ -181,7 +181,7 @@ bool firstRoundStudy(const Scene &scene, const RenderOptions &base, const Image 
 
 int main(int argc, char **argv) {
   std::string scenePath = IMAGIN_SOURCE_DIR "/bench/scenes/soft_dof_fog.img";
-  int width = 160, height = 120, refSpp = 1024, threads = 0;
+  int width = 160, height = 120, refSpp = 1024, threads = 0, sppMin = 8;
   bool quick = false, firstRound = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -191,8 +191,9 @@ int main(int argc, char **argv) {
     else if (a == "--threads" && i + 1 < argc) threads = std::atoi(argv[++i]);
     else if (a == "--quick") quick = true;
     else if (a == "--first-round") firstRound = true;
+    else if (a == "--spp-min" && i + 1 < argc) sppMin = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: adaptive_bench [--scene FILE] [--size WxH] [--ref-spp N] [--threads T] [--quick] [--first-round]\n");
+      std::fprintf(stderr, "usage: adaptive_bench [--scene FILE] [--size WxH] [--ref-spp N] [--threads T] [--quick] [--first-round] [--spp-min N]\n");
       return 2;
     }
   }
@@ -210,6 +211,7 @@ int main(int argc, char **argv) {
   base.width = width;
   base.height = height;
   base.threads = threads;
+  base.sppMin = sppMin;   // the adaptive runs' first round (uniform runs ignore it)
 
   std::ifstream src(scenePath);
   std::stringstream text;
