@@ -90,6 +90,29 @@ int criticalSplit(const double *c, const double *d, double lo, double hi, double
   return 0;   // no convergence: let the robust path decide
 }
 
+// A start for the root left of x, where p(x) = value has the other sign
+// than at the walk's left end and x is near p's extremum c*: the left root
+// of p's quadratic Taylor model at x, p(x) + p'(x) h + p''(x)/2 h^2 (at a
+// well's bottom p(x) and p''(x) differ in sign, so its two roots straddle
+// x and the left one is taken without cancellation), corrected
+// by one Newton step on the whole expansion (exact for a quartic); third and
+// second are p'''(x)/6 and p''(x)/2. Only a start: monotoneRoot keeps the
+// bracket [left, x] and its own acceptance test, and takes the
+// false-position point when this one falls outside or is not finite (a
+// negative square root or a zero divisor give NaN).
+[[gnu::always_inline]] inline double wellStart(const double *c, double x, double value, double third,
+                                               double second) {
+  const double first = (((4 * c[4] * x + 3 * c[3]) * x + 2 * c[2]) * x + c[1]);
+  const double s = second > 0 ? 1 : -1;
+  const double P0 = s * value, P1 = s * first, P2 = std::fabs(second);
+  const double sq = std::sqrt(P1 * P1 - 4 * P0 * P2);
+  double h = P1 >= 0 ? -(P1 + sq) / (2 * P2) : 2 * P0 / (sq - P1);
+  const double g = value + h * (first + h * (second + h * (third + h * c[4])));
+  const double g1 = first + h * (2 * second + h * (3 * third + h * 4 * c[4]));
+  h -= g / g1;
+  return x + h;
+}
+
 // The walk from t0. When the Bernstein signs were all certain (b.variations
 // >= 0), b_0 = p(t0) already has a certain sign: no evaluation.
 template <int N>
@@ -251,8 +274,19 @@ int quarticFirst(const double *c, double t0, double t1, double *root, bool &trus
         // The first sign change: one root in [left, critical] (p keeps its
         // sign between critical and c*, so there is no other).
         bool converged = true;
+        // The model's start where its cubic term is small against the
+        // quadratic one over the whole bracket (|p'''| span / 3 below a
+        // forty-eighth of |p''|: the thin tori's narrow wells, where it
+        // saves 1.3 of 2.3 iterations); elsewhere (the thick torus's wide
+        // wells) it saves too little to repay its square root and two
+        // divisions, and the false-position start is kept.
+        const double span = critical - walk.left;
+        const double third = 4 * c[4] * critical + c[3];   // p'''(critical) / 6
+        const double second = (6 * c[4] * critical + 3 * c[3]) * critical + c[2];   // p''(critical) / 2
+        double start = NAN;
+        if (48 * std::fabs(third) * span < std::fabs(second)) start = wellStart(c, critical, value, third, second);
         walk.root = monotoneRoot<4>(c, walk.left, critical, walk.leftValue, value, walk.leftSign, floorWidth,
-                                    converged);
+                                    converged, start);
         walk.found = true;
         walk.trusted = converged;
         return done();

@@ -68,7 +68,11 @@ TEST(FirstRoot, PicksTheSmallestRootInside) {
   bool trusted = false;
   ASSERT_EQ(solveFirst(p, 1, 4, &x, &trusted), 1);
   EXPECT_TRUE(trusted);
-  EXPECT_NEAR(x, 1.5, 1e-14);
+  // To the root's pseudo-zero radius (the fast path's acceptance test: p(x)
+  // within its rounding bound), not to a fixed 1e-14: from the narrow-well
+  // start (wellStart) the step that lands here stops ~60 ulps short.
+  EXPECT_LE(std::fabs(x - 1.5), pseudoZeroRadius(p.coeffs, 1.5));
+  EXPECT_NEAR(x, 1.5, 1e-13);
   ASSERT_EQ(solveFirst(p, 2.6, 3, &x, &trusted), 0);
   EXPECT_TRUE(trusted);
   // The cubic and the quadratic the same way.
@@ -191,6 +195,113 @@ TEST(FirstRoot, AdversarialTrustNeverLies) {
   }
   EXPECT_GT(trusted, 0);
   EXPECT_LT(trusted, total);
+}
+
+// Narrow wells, as a thin torus's tube crossings give: two close roots (or a
+// close complex pair) with the other pair far off, so that the walk reaches
+// the first minimum and FirstRoot.cpp's wellStart (the quadratic Taylor model
+// at the critical point, corrected by one Newton step) places the iteration.
+// Widths from 1e-1 down to 1e-12 of the scale (near-double roots: the fast
+// path may decline there), both signs of the leading coefficient, scales
+// 1e-8 .. 1e8, intervals from 0 and from inside the first well: every trusted
+// answer must be the first root by the double-double reference.
+TEST(FirstRoot, NarrowWellsAgreeWithTheReference) {
+  std::mt19937_64 rng(20261213);
+  std::uniform_real_distribution<double> u(0, 1);
+  int trusted = 0, total = 0, clearWells = 0, clearTrusted = 0;
+  for (double s : {1e-8, 1e-3, 1.0, 1e3, 1e8}) {
+    for (double width : {1e-1, 1e-2, 1e-3, 1e-5, 1e-8, 1e-12}) {
+      for (int k = 0; k < 40; ++k) {
+        const double a = s * (0.2 + 0.6 * u(rng));
+        const double w = width * s * (0.5 + u(rng));
+        const double far = s * (1.5 + 2 * u(rng));
+        const double leading = (k % 2 ? -1 : 1) * std::ldexp(1.0, int(40 * u(rng)) - 20);
+        TestPolynomial p;
+        switch (k % 4) {
+        case 0: p = polynomialFromRoots({a, a + w, far, far + w}, {}, leading); break;
+        case 1: p = polynomialFromRoots({a, a + w}, {{far, s * 0.3}}, leading); break;
+        case 2: p = polynomialFromRoots({a, a + w, -far, far}, {}, leading); break;
+        default:   // the close pair complex: a well that stops short of zero
+          p = polynomialFromRoots({far, far + w}, {{a, w}}, leading);
+          p.nearRealComplexPair = true;
+          break;
+        }
+        for (auto [t0, t1] : {std::pair{0.0, 4 * s}, std::pair{a - 0.1 * s, far + 0.5 * s},
+                              std::pair{a + 0.25 * w, 4 * s}}) {
+          double x = NAN;
+          bool ok = false;
+          const int n = solveFirst(p, t0, t1, &x, &ok);
+          ++total;
+          const bool clear = width >= 1e-3 && k % 4 != 3 && t0 < a;
+          clearWells += clear;
+          if (!ok) continue;
+          ++trusted;
+          clearTrusted += clear;
+          EXPECT_TRUE(firstRootRight(p, t0, t1, n, x))
+              << p.description << " on [" << t0 << ", " << t1 << "], width " << width;
+          if (clear) {   // a well-separated first root: found, and it is a
+            EXPECT_EQ(n, 1) << p.description;
+            if (n == 1) {
+              EXPECT_LE(std::fabs(x - a), pseudoZeroRadius(p.coeffs, a)) << p.description;
+            }
+          }
+        }
+      }
+    }
+  }
+  // The fast path must answer the well-separated wells (else the test would
+  // pass by declining everything) and may decline near-double roots.
+  EXPECT_GT(clearTrusted, clearWells * 9 / 10);
+  EXPECT_LT(trusted, total);
+}
+
+// The quartics of rays meeting thin tori (R = 1, r/R = 0.01 and 0.001, at
+// scales 1e-8 .. 1e8 of the whole torus), from the entry of the torus's box:
+// the shape's own workload, where wellStart is used. Each trusted answer is
+// checked against the double-double reference.
+TEST(FirstRoot, ThinTorusQuarticsAgreeWithTheReference) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int trusted = 0, total = 0;
+  for (double scale : {1e-8, 1.0, 1e8})
+    for (double ratio : {0.01, 0.001}) {
+      const double R = scale, r = ratio * scale;
+      for (int k = 0; k < 400; ++k) {
+        // A ray from a point near the tube towards a point on the core
+        // circle's neighbourhood, so most rays cross the tube.
+        const double phi = 3.14159 * u(rng);
+        const double tx = R * std::cos(phi) + r * u(rng), ty = r * u(rng), tz = R * std::sin(phi) + r * u(rng);
+        const double ox = tx + 3 * r * u(rng), oy = ty + 3 * r * u(rng) + 2 * r, oz = tz + 3 * r * u(rng);
+        double dx = tx - ox, dy = ty - oy, dz = tz - oz;
+        const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+        dx /= len, dy /= len, dz /= len;
+        // F(o + t d) = (|p|^2 + R^2 - r^2)^2 - 4 R^2 (x^2 + z^2), expanded.
+        const double g = ox * ox + oy * oy + oz * oz + R * R - r * r;
+        const double h = ox * dx + oy * dy + oz * dz;
+        const double dxz = dx * dx + dz * dz, oxz = ox * dx + oz * dz;
+        TestPolynomial p;
+        p.coeffs = {g * g - 4 * R * R * (ox * ox + oz * oz), 4 * h * g - 8 * R * R * oxz,
+                    4 * h * h + 2 * g - 4 * R * R * dxz, 4 * h, 1};
+        p.nearRealComplexPair = true;   // the roots are not known in advance: residual and order only
+        p.description = "torus ray";
+        double x = NAN;
+        bool ok = false;
+        const int n = solveFirst(p, 0, 8 * r, &x, &ok);
+        ++total;
+        if (!ok) continue;
+        ++trusted;
+        EXPECT_TRUE(firstRootRight(p, 0, 8 * r, n, x)) << "scale " << scale << " ratio " << ratio;
+        if (n == 1) {   // nothing before x: p keeps the sign of p(0) on [0, x) (sampled in double-double)
+          const double p0 = test::evaluateAccurately(p.coeffs, 0);
+          for (int j = 1; j < 64; ++j) {
+            const double y = x * j / 64;
+            if (std::fabs(x - y) <= pseudoZeroRadius(p.coeffs, x)) break;
+            EXPECT_GT(test::evaluateAccurately(p.coeffs, y) * p0, 0) << "a sign change before " << x;
+          }
+        }
+      }
+    }
+  EXPECT_GT(trusted, total * 9 / 10);
 }
 
 } // namespace
