@@ -9,6 +9,7 @@
 #include "runtime/video/VideoCommands.h"
 
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,9 @@
 
 using namespace imagin;
 
-int main(int argc, char **argv) {
+namespace {
+
+int runDriver(int argc, char **argv) {
   preferHugePages();   // big scenes: one page fault per 2 MiB of heap, not per 4 KiB
   if (argc > 1 && isVideoCommand(argv[1]))
     return runVideoCommand(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr);
@@ -43,4 +46,18 @@ int main(int argc, char **argv) {
   Diagnostics diags(sources, std::cerr);
   return runPipeline(opt, sources, diags,
                      [&](const CompileInput &input) { return jitRenderNow(opt, input); });
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+  // A scene too large for the machine (the object limit is in objects, not
+  // bytes) ends with a message, not an abort; partial outputs are removed by
+  // their owners as the stack unwinds.
+  try {
+    return runDriver(argc, argv);
+  } catch (const std::bad_alloc &) {
+    std::cerr << "imaginc: error: out of memory\n";
+    return 1;
+  }
 }

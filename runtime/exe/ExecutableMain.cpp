@@ -9,8 +9,11 @@
 
 #include <filesystem>
 #include <iostream>
+#include <new>
 
-extern "C" int imagin_executable_main(int argc, char **argv, const ImgCompiledScene *scene) {
+namespace {
+
+int runExecutable(int argc, char **argv, const ImgCompiledScene *scene) {
   using namespace imagin;
   preferHugePages();   // big scenes: one page fault per 2 MiB of heap, not per 4 KiB
   const ImgCompiledScene &compiled = *scene;
@@ -32,4 +35,17 @@ extern "C" int imagin_executable_main(int argc, char **argv, const ImgCompiledSc
         defaultPictureName(compiled.scene_name ? compiled.scene_name : program, settings.frames);
   }
   return runCompiledScene(compiled, settings);
+}
+
+} // namespace
+
+extern "C" int imagin_executable_main(int argc, char **argv, const ImgCompiledScene *scene) {
+  // As in imaginc: a scene too large for the machine ends with a message.
+  try {
+    return runExecutable(argc, argv, scene);
+  } catch (const std::bad_alloc &) {
+    std::cerr << (argc > 0 ? std::filesystem::path(argv[0]).filename().string() : std::string("scene"))
+              << ": error: out of memory\n";
+    return 1;
+  }
 }

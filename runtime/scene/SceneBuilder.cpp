@@ -30,7 +30,9 @@
 #include "runtime/scene/SceneConvert.h"
 #include "runtime/scene/SceneTree.h"
 
+#include <algorithm>
 #include <cmath>
+#include <new>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -101,6 +103,19 @@ struct SceneBuilder::Impl {
   }
 
   void error(uint32_t loc, std::string_view message) { sink.error(loc, message); }
+
+  // Every scene event runs under this guard: an allocation that fails (a
+  // scene too large for the machine) is reported at the event's location
+  // and stops the builder, instead of unwinding through generated code.
+  uint32_t lastLoc = 0;   // of the last construct opened: end() has none of its own
+  template <class F> void guarded(uint32_t loc, F &&f) {
+    try {
+      f();
+    } catch (const std::bad_alloc &) {
+      error(loc, scriptErrorMessage(IMG_ERR_OUT_OF_MEMORY, 0, ""));
+      errors = std::max(errors, kMaxErrors);
+    }
+  }
   void internal(uint32_t loc, std::string_view what) {
     error(loc, scriptErrorMessage(IMG_ERR_INTERNAL, 0, what));
   }
@@ -201,160 +216,183 @@ void SceneBuilder::setSearchPath(std::vector<std::string> dirs) { impl_->searchP
 void SceneBuilder::setObjectLimit(size_t limit) { impl_->converter.setObjectLimit(limit); }
 
 void SceneBuilder::begin(NodeKind kind, Field field, uint32_t locId) {
-  Impl &m = *impl_;
-  ++m.events;
-  if (static_cast<unsigned>(kind) >= kNumNodeKinds || static_cast<unsigned>(field) >= kNumFields)
-    return m.internal(locId, "unknown scene construct");
-  if (m.atTopLevel()) m.topLevelOpens(locId);
-  auto n = std::make_shared<Node>();
-  n->kind = kind;
-  n->field = field;
-  n->loc = locId;
-  if (m.open.size() > m.base()) {
-    m.open.back()->children.push_back(n);
-  } else if (!m.decls.empty()) {
-    if (m.decls.back().root) return m.internal(locId, "a declaration holding two constructs");
-    m.decls.back().root = n;
-  }
-  m.open.push_back(std::move(n));
+  impl_->guarded(locId, [&] {
+    impl_->lastLoc = locId;
+    Impl &m = *impl_;
+    ++m.events;
+    if (static_cast<unsigned>(kind) >= kNumNodeKinds || static_cast<unsigned>(field) >= kNumFields)
+      return m.internal(locId, "unknown scene construct");
+    if (m.atTopLevel()) m.topLevelOpens(locId);
+    auto n = std::make_shared<Node>();
+    n->kind = kind;
+    n->field = field;
+    n->loc = locId;
+    if (m.open.size() > m.base()) {
+      m.open.back()->children.push_back(n);
+    } else if (!m.decls.empty()) {
+      if (m.decls.back().root) return m.internal(locId, "a declaration holding two constructs");
+      m.decls.back().root = n;
+    }
+    m.open.push_back(std::move(n));
+  });
 }
 
 void SceneBuilder::end() {
-  Impl &m = *impl_;
-  ++m.events;
-  if (m.open.size() <= m.base()) return m.internal(0, "a scene construct closed twice");
-  std::shared_ptr<Node> n = std::move(m.open.back());
-  m.open.pop_back();
-  // A finished top-level construct becomes part of the scene now, so errors
-  // come in source order and the script stops at the first one.
-  if (m.open.empty() && m.decls.empty()) {
-    size_t before = m.scene.objects.size();
-    m.converter.addItem(*n, m.scene);
-    m.topLevelConverted(n, before);
-  }
+  impl_->guarded(impl_->lastLoc, [&] {
+    Impl &m = *impl_;
+    ++m.events;
+    if (m.open.size() <= m.base()) return m.internal(0, "a scene construct closed twice");
+    std::shared_ptr<Node> n = std::move(m.open.back());
+    m.open.pop_back();
+    // A finished top-level construct becomes part of the scene now, so errors
+    // come in source order and the script stops at the first one.
+    if (m.open.empty() && m.decls.empty()) {
+      size_t before = m.scene.objects.size();
+      m.converter.addItem(*n, m.scene);
+      m.topLevelConverted(n, before);
+    }
+  });
 }
 
 void SceneBuilder::num(Field field, double v, uint32_t locId) {
-  Value x;
-  x.field = field;
-  x.type = Value::Type::Num;
-  x.v[0] = v;
-  x.loc = locId;
-  ++impl_->events;
-  impl_->add(std::move(x), 1);
+  impl_->guarded(locId, [&] {
+    Value x;
+    x.field = field;
+    x.type = Value::Type::Num;
+    x.v[0] = v;
+    x.loc = locId;
+    ++impl_->events;
+    impl_->add(std::move(x), 1);
+  });
 }
 
 void SceneBuilder::vec(Field field, double a, double b, double c, uint32_t locId) {
-  Value x;
-  x.field = field;
-  x.type = Value::Type::Vec;
-  x.v[0] = a, x.v[1] = b, x.v[2] = c;
-  x.loc = locId;
-  ++impl_->events;
-  impl_->add(std::move(x), 3);
+  impl_->guarded(locId, [&] {
+    Value x;
+    x.field = field;
+    x.type = Value::Type::Vec;
+    x.v[0] = a, x.v[1] = b, x.v[2] = c;
+    x.loc = locId;
+    ++impl_->events;
+    impl_->add(std::move(x), 3);
+  });
 }
 
 void SceneBuilder::color(Field field, double r, double g, double b, uint32_t locId) {
-  Value x;
-  x.field = field;
-  x.type = Value::Type::Color;
-  x.v[0] = r, x.v[1] = g, x.v[2] = b;
-  x.loc = locId;
-  ++impl_->events;
-  impl_->add(std::move(x), 3);
+  impl_->guarded(locId, [&] {
+    Value x;
+    x.field = field;
+    x.type = Value::Type::Color;
+    x.v[0] = r, x.v[1] = g, x.v[2] = b;
+    x.loc = locId;
+    ++impl_->events;
+    impl_->add(std::move(x), 3);
+  });
 }
 
 void SceneBuilder::enumValue(Field field, uint32_t value, uint32_t locId) {
-  Value x;
-  x.field = field;
-  x.type = Value::Type::Enum;
-  x.e = value;
-  x.loc = locId;
-  ++impl_->events;
-  impl_->add(std::move(x), 0);
+  impl_->guarded(locId, [&] {
+    Value x;
+    x.field = field;
+    x.type = Value::Type::Enum;
+    x.e = value;
+    x.loc = locId;
+    ++impl_->events;
+    impl_->add(std::move(x), 0);
+  });
 }
 
 void SceneBuilder::str(Field field, std::string_view s, uint32_t locId) {
-  Value x;
-  x.field = field;
-  x.type = Value::Type::Str;
-  x.extra = std::make_unique<Value::Extra>();
-  x.extra->s = std::string(s);
-  x.loc = locId;
-  ++impl_->events;
-  impl_->add(std::move(x), 0);
+  impl_->guarded(locId, [&] {
+    Value x;
+    x.field = field;
+    x.type = Value::Type::Str;
+    x.extra = std::make_unique<Value::Extra>();
+    x.extra->s = std::string(s);
+    x.loc = locId;
+    ++impl_->events;
+    impl_->add(std::move(x), 0);
+  });
 }
 
 void SceneBuilder::fn(Field field, uint32_t funcId, const double *captures, uint32_t count,
                       uint32_t locId) {
-  ++impl_->events;
-  Value x;
-  x.field = field;
-  x.type = Value::Type::Fn;
-  x.e = funcId;
-  x.extra = std::make_unique<Value::Extra>();
-  if (captures && count) x.extra->captures.assign(captures, captures + count);
-  x.loc = locId;
-  if (!impl_->finite(x.extra->captures.data(), static_cast<int>(x.extra->captures.size()), field, locId)) return;
-  impl_->add(std::move(x), 0);
+  impl_->guarded(locId, [&] {
+    ++impl_->events;
+    Value x;
+    x.field = field;
+    x.type = Value::Type::Fn;
+    x.e = funcId;
+    x.extra = std::make_unique<Value::Extra>();
+    if (captures && count) x.extra->captures.assign(captures, captures + count);
+    x.loc = locId;
+    if (!impl_->finite(x.extra->captures.data(), static_cast<int>(x.extra->captures.size()), field, locId)) return;
+    impl_->add(std::move(x), 0);
+  });
 }
 
 void SceneBuilder::declBegin(std::string_view name, NodeKind kind, uint32_t locId) {
-  Impl &m = *impl_;
-  ++m.events;
-  if (static_cast<unsigned>(kind) >= kNumNodeKinds) return m.internal(locId, "unknown declaration kind");
-  if (m.atTopLevel()) m.topLevelOpens(locId);
-  m.decls.push_back({std::string(name), kind, locId, m.open.size(), nullptr, false});
+  impl_->guarded(locId, [&] {
+    Impl &m = *impl_;
+    ++m.events;
+    if (static_cast<unsigned>(kind) >= kNumNodeKinds) return m.internal(locId, "unknown declaration kind");
+    if (m.atTopLevel()) m.topLevelOpens(locId);
+    m.decls.push_back({std::string(name), kind, locId, m.open.size(), nullptr, false});
+  });
 }
 
 void SceneBuilder::declEnd() {
-  Impl &m = *impl_;
-  ++m.events;
-  if (m.decls.empty()) return m.internal(0, "a declaration closed twice");
-  Impl::DeclFrame d = std::move(m.decls.back());
-  m.decls.pop_back();
-  if (d.implicitRoot && m.open.size() > d.base) m.open.pop_back();
-  if (m.open.size() != d.base) {
-    m.open.resize(d.base);
-    return m.internal(d.loc, "a declaration with unclosed constructs");
-  }
-  if (!d.root) return m.internal(d.loc, "a declaration without a construct");
-  auto decl = std::make_shared<Decl>();
-  decl->name = d.name;
-  decl->category = nodeSpec(d.root->kind).category;
-  decl->node = d.root;
-  decl->loc = d.loc;
-  // A later declaration of the same name (a declaration in a loop) replaces
-  // it for what follows; uses already made keep the one they saw.
-  if (m.statics && m.recording && m.openSite >= 0 && m.atTopLevel()) {
-    StaticConstructs::Occurrence occ;
-    occ.kind = StaticConstructs::Occurrence::Kind::Declaration;
-    occ.declaration = decl;
-    m.statics->occurrences[static_cast<size_t>(m.openSite)].push_back(std::move(occ));
-    m.openSite = -1;
-  }
-  m.declared[d.name] = std::move(decl);
+  impl_->guarded(impl_->lastLoc, [&] {
+    Impl &m = *impl_;
+    ++m.events;
+    if (m.decls.empty()) return m.internal(0, "a declaration closed twice");
+    Impl::DeclFrame d = std::move(m.decls.back());
+    m.decls.pop_back();
+    if (d.implicitRoot && m.open.size() > d.base) m.open.pop_back();
+    if (m.open.size() != d.base) {
+      m.open.resize(d.base);
+      return m.internal(d.loc, "a declaration with unclosed constructs");
+    }
+    if (!d.root) return m.internal(d.loc, "a declaration without a construct");
+    auto decl = std::make_shared<Decl>();
+    decl->name = d.name;
+    decl->category = nodeSpec(d.root->kind).category;
+    decl->node = d.root;
+    decl->loc = d.loc;
+    // A later declaration of the same name (a declaration in a loop) replaces
+    // it for what follows; uses already made keep the one they saw.
+    if (m.statics && m.recording && m.openSite >= 0 && m.atTopLevel()) {
+      StaticConstructs::Occurrence occ;
+      occ.kind = StaticConstructs::Occurrence::Kind::Declaration;
+      occ.declaration = decl;
+      m.statics->occurrences[static_cast<size_t>(m.openSite)].push_back(std::move(occ));
+      m.openSite = -1;
+    }
+    m.declared[d.name] = std::move(decl);
+  });
 }
 
 void SceneBuilder::use(std::string_view name, uint32_t locId) {
-  Impl &m = *impl_;
-  ++m.events;
-  if (m.open.size() <= m.base()) return m.internal(locId, "a use outside any construct");
-  Node &n = *m.open.back();
-  const NodeSpec &spec = nodeSpec(n.kind);
-  if (spec.syntax != Syntax::Reference) return m.internal(locId, "a use outside a reference construct");
-  std::string key(name);
-  auto it = m.declared.find(key);
-  if (it == m.declared.end()) {
-    n.unresolved = true;
-    return m.error(locId, "unknown " + std::string(categoryName(spec.category)) + " '" + key + "'");
-  }
-  if (it->second->category != spec.category) {
-    n.unresolved = true;
-    return m.error(locId, "'" + key + "' is " + withArticle(categoryName(it->second->category)) +
-                              ", not " + withArticle(categoryName(spec.category)));
-  }
-  n.ref = it->second;
+  impl_->guarded(locId, [&] {
+    Impl &m = *impl_;
+    ++m.events;
+    if (m.open.size() <= m.base()) return m.internal(locId, "a use outside any construct");
+    Node &n = *m.open.back();
+    const NodeSpec &spec = nodeSpec(n.kind);
+    if (spec.syntax != Syntax::Reference) return m.internal(locId, "a use outside a reference construct");
+    std::string key(name);
+    auto it = m.declared.find(key);
+    if (it == m.declared.end()) {
+      n.unresolved = true;
+      return m.error(locId, "unknown " + std::string(categoryName(spec.category)) + " '" + key + "'");
+    }
+    if (it->second->category != spec.category) {
+      n.unresolved = true;
+      return m.error(locId, "'" + key + "' is " + withArticle(categoryName(it->second->category)) +
+                                ", not " + withArticle(categoryName(spec.category)));
+    }
+    n.ref = it->second;
+  });
 }
 
 Scene SceneBuilder::finish() {
