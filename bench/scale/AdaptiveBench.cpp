@@ -16,7 +16,7 @@
 // ladder of E at --spp-max 64, with what the decision rule missed
 // (firstRoundStudy), against uniform 1 … 16 spp.
 //
-//   adaptive_bench [--scene FILE] [--size WxH] [--ref-spp N] [--threads T] [--quick] [--first-round] [--spp-min N]
+//   adaptive_bench [--scene FILE] [--size WxH] [--ref-spp N] [--threads T] [--quick] [--first-round] [--subdivision] [--spp-min N]
 #include "compiler/frontend/Frontend.h"
 #include "compiler/lower/Lower.h"
 #include "ir/eval/Evaluator.h"
@@ -177,12 +177,50 @@ bool firstRoundStudy(const Scene &scene, const RenderOptions &base, const Image 
   return true;
 }
 
+// Antialiasing by subdivision (--aa-depth, --aa-threshold) against uniform
+// and adaptive sampling on the same picture: samples a pixel, time, RMSE.
+bool subdivisionStudy(const Scene &scene, const RenderOptions &base, const Image &reference) {
+  std::printf("%-36s %9s %9s %9s %10s\n", "run", "spp_mean", "cpu_s", "wall_s", "rmse");
+  Image img;
+  for (int spp : {1, 4, 16}) {
+    RenderOptions o = base;
+    o.spp = spp;
+    Run run;
+    if (!renderRun(scene, o, &reference, img, run, 1)) return false;
+    std::printf("uniform --spp %-22d %9.1f %9.3f %9.3f %10.6f\n", spp, run.spp, run.cpu, run.wall, run.rmse);
+  }
+  for (double e : {0.04, 0.02, 0.01}) {
+    RenderOptions o = base;
+    o.sppMax = 64;
+    o.sppMin = 2;
+    o.adaptiveError = e;
+    Run run;
+    if (!renderRun(scene, o, &reference, img, run, 1)) return false;
+    char name[80];
+    std::snprintf(name, sizeof name, "--spp-min 2 --spp-max 64 --error %g", e);
+    std::printf("%-36s %9.1f %9.3f %9.3f %10.6f\n", name, run.spp, run.cpu, run.wall, run.rmse);
+  }
+  for (double t : {0.3, 0.2, 0.15, 0.1, 0.05}) {
+    for (int d : {1, 2, 3}) {
+      RenderOptions o = base;
+      o.aaDepth = d;
+      o.aaThreshold = t;
+      Run run;
+      if (!renderRun(scene, o, &reference, img, run, 1)) return false;
+      char name[80];
+      std::snprintf(name, sizeof name, "--aa-depth %d --aa-threshold %g", d, t);
+      std::printf("%-36s %9.2f %9.3f %9.3f %10.6f\n", name, run.spp, run.cpu, run.wall, run.rmse);
+    }
+  }
+  return true;
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
   std::string scenePath = IMAGIN_SOURCE_DIR "/bench/scenes/soft_dof_fog.img";
   int width = 160, height = 120, refSpp = 1024, threads = 0, sppMin = 8;
-  bool quick = false, firstRound = false;
+  bool quick = false, firstRound = false, subdivision = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--scene" && i + 1 < argc) scenePath = argv[++i];
@@ -191,9 +229,10 @@ int main(int argc, char **argv) {
     else if (a == "--threads" && i + 1 < argc) threads = std::atoi(argv[++i]);
     else if (a == "--quick") quick = true;
     else if (a == "--first-round") firstRound = true;
+    else if (a == "--subdivision") subdivision = true;
     else if (a == "--spp-min" && i + 1 < argc) sppMin = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: adaptive_bench [--scene FILE] [--size WxH] [--ref-spp N] [--threads T] [--quick] [--first-round] [--spp-min N]\n");
+      std::fprintf(stderr, "usage: adaptive_bench [--scene FILE] [--size WxH] [--ref-spp N] [--threads T] [--quick] [--first-round] [--subdivision] [--spp-min N]\n");
       return 2;
     }
   }
@@ -241,6 +280,7 @@ int main(int argc, char **argv) {
   }
   std::printf("scene %s, %dx%d\n", scenePath.c_str(), width, height);
   if (firstRound) return firstRoundStudy(scene, base, reference, 64) ? 0 : 1;
+  if (subdivision) return subdivisionStudy(scene, base, reference) ? 0 : 1;
   std::printf("%-28s %9s %9s %9s %10s\n", "run", "spp_mean", "cpu_s", "wall_s", "rmse");
   Image img;
   Run uniform64;

@@ -50,6 +50,10 @@ Rendering options (--jit, and the compiled executable):
   --spp-min N       adaptive sampling's first round: N samples in every pixel
                     before any decision, a power of two >= 2 (default 8)
   --error E         adaptive sampling's error target (default 0.01)
+  --aa-depth D      antialiasing by subdivision instead: pixel corners shared,
+                    a square split in four while its corners differ by more
+                    than --aa-threshold, down to D levels (1 to 6)
+  --aa-threshold T  the contrast that splits a square (default 0.1)
   --depth 8|16      PNG channel depth (default 8)
   --threads N       render threads (default: every core)
   --max-depth N     reflection/refraction depth limit (default 10)

@@ -162,6 +162,7 @@ private:
     coarse.height = std::max(1, height / 4);
     coarse.spp = 1;
     coarse.sppMax = 0;
+    coarse.aaDepth = 0;
     auto start = Clock::now();
     Image picture;
     if (!renderImage(*scene, coarse, picture, error, nullptr, warn) ||

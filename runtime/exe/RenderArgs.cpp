@@ -78,6 +78,15 @@ RenderArgStatus parseRenderArg(int argc, char **argv, int &i, RenderArgs &args,
     double e = 0;
     if (!parseNumber(v, e) || !(e > 0)) return bad("a positive number", v);
     args.render.adaptiveError = e;
+  } else if (a == "--aa-depth") {
+    if (!value(v)) return RenderArgStatus::Error;
+    if (!parseWhole(v, 1, 6, n)) return bad("a whole number from 1 to 6", v);
+    args.render.aaDepth = static_cast<int>(n);
+  } else if (a == "--aa-threshold") {
+    if (!value(v)) return RenderArgStatus::Error;
+    double t = 0;
+    if (!parseNumber(v, t) || !(t > 0) || !std::isfinite(t)) return bad("a positive number", v);
+    args.render.aaThreshold = t;
   } else if (a == "--depth") {
     if (!value(v)) return RenderArgStatus::Error;
     if (!parseWhole(v, 8, 16, n) || (n != 8 && n != 16)) return bad("8 or 16", v);
@@ -142,6 +151,10 @@ RenderArgStatus parseRenderArg(int argc, char **argv, int &i, RenderArgs &args,
 }
 
 bool checkRenderArgs(RenderArgs &args, std::string &error) {
+  if (args.render.aaDepth > 0 && args.render.sppMax > 0) {
+    error = "--aa-depth and --spp-max are two ways of antialiasing: give one of them";
+    return false;
+  }
   if (args.frames == 0) {
     const char *needsFrames = args.clockRangeGiven        ? "--clock-from/--clock-to"
                               : !args.frameRangeText.empty() ? "--frame-range"
@@ -204,6 +217,10 @@ Renders the scene compiled into this program.
   --spp-min N       adaptive sampling's first round: N samples in every pixel
                     before any decision, a power of two >= 2 (default 8)
   --error E         adaptive sampling's error target (default 0.01)
+  --aa-depth D      antialiasing by subdivision instead: pixel corners shared,
+                    a square split in four while its corners differ by more
+                    than --aa-threshold, down to D levels (1 to 6)
+  --aa-threshold T  the contrast that splits a square (default 0.1)
   --depth 8|16      PNG channel depth (default 8)
   --threads N       render threads (default: every core)
   --clock T         value of clock for a still picture (default 0)

@@ -7,6 +7,7 @@
 #include "runtime/render/PixelSample.h"
 #include "runtime/render/Progress.h"
 #include "runtime/render/RenderImage.h"
+#include "runtime/render/SubdivisionSampler.h"
 #include "runtime/render/TileScheduler.h"
 
 #include <chrono>
@@ -42,6 +43,17 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
   const bool adaptive = options.sppMax > 0;
   if (adaptive && (options.sppMax > (1 << 20) || !(options.adaptiveError > 0) || !std::isfinite(options.adaptiveError))) {
     error = "adaptive sampling needs --spp-max between 1 and 1048576 and a positive, finite --error";
+    return false;
+  }
+  const bool subdivided = options.aaDepth > 0;
+  if (subdivided && (options.aaDepth > kSubdivisionMaxDepth || !(options.aaThreshold > 0) ||
+                     !std::isfinite(options.aaThreshold))) {
+    error = "antialiasing by subdivision needs --aa-depth between 1 and " + std::to_string(kSubdivisionMaxDepth) +
+            " and a positive, finite --aa-threshold";
+    return false;
+  }
+  if (subdivided && adaptive) {
+    error = "--aa-depth and --spp-max are two ways of antialiasing: give one of them";
     return false;
   }
   if (adaptive && !adaptiveFirstRoundValid(options.sppMin)) {
@@ -85,6 +97,9 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
   RenderOptions opts = options;
   if (opts.maxDepth < 0) opts.maxDepth = 0;
   if (adaptive) opts.spp = opts.sppMax;   // shadow samples per pixel sample as for sppMax
+  // A subdivided picture takes about one sample a pixel where it is flat:
+  // four shadow samples of a soft light per sample (not sixteen as at --spp 1).
+  if (subdivided) opts.spp = 4;
   const ImgTracerVariant *variant =
       resolveTracer(tracer, opts.genericTracer ? kAllTracerFeatures : tracerFeaturesOf(scene, geometry), error);
   if (!variant) return false;
@@ -96,7 +111,13 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
 
   Progress progress(!options.quiet);
   AdaptiveResult adaptiveResult;
-  if (adaptive)
+  SubdivisionResult subdivisionResult;
+  if (subdivided)
+    renderSubdivided(camera, integrator, opts, regionX, regionY, threads, image, rays,
+                     progress.enabled() ? std::function<void(double)>([&](double f) { progress.update(f); })
+                                        : std::function<void(double)>(),
+                     &subdivisionResult);
+  else if (adaptive)
     renderAdaptive(camera, integrator, opts, threads, image, rays,
                    progress.enabled() ? std::function<void(double)>([&](double f) { progress.update(f); })
                                       : std::function<void(double)>(),
@@ -131,8 +152,9 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
     stats->buildSeconds = buildSeconds;
     stats->renderSeconds = secondsSince(renderStart);
     stats->rays = 0;
-    stats->samplesPerPixel = adaptive ? adaptiveResult.meanSamples : double(spp);
-    stats->adaptiveSamples = std::move(adaptiveResult.samples);
+    stats->samplesPerPixel =
+        subdivided ? subdivisionResult.meanSamples : adaptive ? adaptiveResult.meanSamples : double(spp);
+    stats->adaptiveSamples = subdivided ? std::move(subdivisionResult.samples) : std::move(adaptiveResult.samples);
     for (size_t i = 0; i < rays.size(); i += 8) stats->rays += rays[i];
   }
   return true;

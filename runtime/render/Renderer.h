@@ -36,6 +36,12 @@ struct RenderOptions {
   // takes before any decision, a power of two >= 2 (kAdaptiveFirstRound, 8,
   // by default; min(sppMin, sppMax) when sppMax is smaller).
   int sppMin = 8;
+  // Antialiasing by recursive subdivision (SubdivisionSampler.h) when aaDepth
+  // > 0: pixel corners shared between pixels, a square split in four while its
+  // corners differ by more than aaThreshold, down to aaDepth levels; `spp`
+  // and the adaptive options are then not used.
+  int aaDepth = 0;
+  double aaThreshold = 0.1;
   // Only the region [cropX, cropX + cropWidth) x [cropY, cropY + cropHeight)
   // of the width x height picture is rendered (`--tile`); the image is then of
   // the region's size and equal to that region of the whole picture, pixel for
@@ -57,7 +63,9 @@ struct RenderStats {
   double samplesPerPixel = 0;   // mean over the picture (spp, or what adaptive sampling took)
   // Adaptive sampling: the samples each pixel of the whole picture took (a
   // crop is cut from a whole render), row-major, for the benchmark's and the
-  // tests' view of where they went; empty for uniform sampling.
+  // tests' view of where they went; with --aa-depth the samples each pixel of
+  // the rendered region traced, plus one for its corner; empty for uniform
+  // sampling.
   std::vector<uint32_t> adaptiveSamples;
 };
 

@@ -1,0 +1,193 @@
+// Recursive subdivision of pixels whose corners disagree (SubdivisionSampler.h).
+#include "runtime/render/SubdivisionSampler.h"
+
+#include "runtime/render/PixelSampler.h"
+#include "runtime/render/TileScheduler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace imagin {
+
+namespace {
+
+double displayed(double v) { return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0; }
+
+// Keeps the points' streams apart from the pixels' streams of --spp for the
+// same seed (they are never mixed in one picture, but a user comparing the
+// two modes should not see the same noise).
+constexpr uint64_t kSubdivisionStream = 0x5ab0d1f1de5a3b1eull;
+
+int trailingZeros(uint32_t v, int cap) {
+  if (v == 0) return cap;
+  return std::min(cap, __builtin_ctz(v));
+}
+
+// Samples the points of the finest grid: (X, Y) counts 2^depth points a pixel.
+struct PointSampler {
+  const CameraModel &camera;
+  const Integrator &integrator;
+  uint64_t seed;
+  int depth;
+  double scale;   // 2^-depth: the finest grid's step in pixels
+
+  Color operator()(uint32_t X, uint32_t Y, uint64_t &rays) const {
+    // The coarsest level the point belongs to sets the cell it may move in.
+    const int level = depth - std::min(trailingZeros(X, depth), trailingZeros(Y, depth));
+    const double cell = std::ldexp(1.0, -level);
+    PixelSampler ps;
+    ps.seed = seed;
+    ps.px = X;
+    ps.py = Y;
+    Sample2 j = ps.get(PixelSampler::kPixelPair, 0);
+    const double fx = X * scale + (j.x - 0.5) * cell * kSubdivisionJitter;
+    const double fy = Y * scale + (j.y - 0.5) * cell * kSubdivisionJitter;
+    Sample2 lens = camera.hasDepthOfField() ? ps.get(PixelSampler::kLensPair, 0) : Sample2{0.5, 0.5};
+    Ray ray;
+    if (!camera.primaryRay(fx, fy, lens, ray)) return Color{0, 0, 0};
+    Color c = integrator.radiance(ray, ps, 0, rays);
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(c[k])) c[k] = 0;
+    return c;
+  }
+};
+
+// The squares of one tile's pixels. The points of the finest grid are
+// remembered for the whole tile while it is computed: a midpoint on the side
+// shared by two pixels (or two squares) is traced once. Pixel corners come
+// from the first pass.
+class TileSquares {
+public:
+  TileSquares(const PointSampler &sample, double threshold, int tileSize, const std::vector<Color> &corner,
+              int cornerWidth)
+      : sample_(sample), threshold_(threshold), f_(1 << sample.depth), side_(tileSize * f_ + 1),
+        value_(size_t(side_) * side_), known_(size_t(side_) * side_, 0), corner_(corner), cornerWidth_(cornerWidth) {}
+
+  // Starts a tile whose top-left pixel is (x, y) of the region, at the
+  // finest-grid point (X, Y) of the picture.
+  void startTile(int x, int y, uint32_t X, uint32_t Y) {
+    for (size_t k : touched_) known_[k] = 0;
+    touched_.clear();
+    tileX_ = x;
+    tileY_ = y;
+    X0_ = X;
+    Y0_ = Y;
+  }
+
+  // Pixel (x, y) of the region; counts the points it traced first.
+  Color pixel(int x, int y, uint32_t &traced, uint64_t &rays) {
+    traced_ = 0;
+    rays_ = &rays;
+    Color c = square((x - tileX_) * f_, (y - tileY_) * f_, f_, 0);
+    traced = traced_;
+    return c;
+  }
+
+private:
+  const Color &at(int i, int j) {
+    const size_t k = size_t(j) * side_ + i;
+    if (!known_[k]) {
+      if (i % f_ == 0 && j % f_ == 0) {
+        value_[k] = corner_[size_t(tileY_ + j / f_) * cornerWidth_ + size_t(tileX_ + i / f_)];
+      } else {
+        value_[k] = sample_(X0_ + uint32_t(i), Y0_ + uint32_t(j), *rays_);
+        ++traced_;
+      }
+      known_[k] = 1;
+      touched_.push_back(k);
+    }
+    return value_[k];
+  }
+  Color square(int i, int j, int size, int level) {
+    const Color a = at(i, j), b = at(i + size, j), c = at(i, j + size), d = at(i + size, j + size);
+    if (level == sample_.depth || !(subdivisionContrast(a, b, c, d) > threshold_)) return (a + b + c + d) / 4.0;
+    const int h = size / 2;
+    Color q0 = square(i, j, h, level + 1);
+    Color q1 = square(i + h, j, h, level + 1);
+    Color q2 = square(i, j + h, h, level + 1);
+    Color q3 = square(i + h, j + h, h, level + 1);
+    return (q0 + q1 + q2 + q3) / 4.0;
+  }
+
+  const PointSampler &sample_;
+  double threshold_;
+  int f_, side_;
+  std::vector<Color> value_;
+  std::vector<uint8_t> known_;
+  std::vector<size_t> touched_;
+  const std::vector<Color> &corner_;
+  int cornerWidth_;
+  int tileX_ = 0, tileY_ = 0;
+  uint32_t X0_ = 0, Y0_ = 0, traced_ = 0;
+  uint64_t *rays_ = nullptr;
+};
+
+} // namespace
+
+double subdivisionContrast(const Color &a, const Color &b, const Color &c, const Color &d) {
+  double widest = 0;
+  for (int k = 0; k < 3; ++k) {
+    double va = displayed(a[k]), vb = displayed(b[k]), vc = displayed(c[k]), vd = displayed(d[k]);
+    double hi = std::max(std::max(va, vb), std::max(vc, vd));
+    double lo = std::min(std::min(va, vb), std::min(vc, vd));
+    widest = std::max(widest, hi - lo);
+  }
+  return widest;
+}
+
+void renderSubdivided(const CameraModel &camera, const Integrator &integrator, const RenderOptions &options,
+                      int x0, int y0, int threads, Image &image, std::vector<uint64_t> &rays,
+                      const std::function<void(double)> &tick, SubdivisionResult *result) {
+  const int depth = std::clamp(options.aaDepth, 1, kSubdivisionMaxDepth);
+  const uint32_t f = 1u << depth;
+  const PointSampler sample{camera, integrator, options.seed ^ kSubdivisionStream, depth, std::ldexp(1.0, -depth)};
+  const int width = image.width, height = image.height;
+  const int cw = width + 1, ch = height + 1;
+
+  // Pass 1: the pixel corners, each shared by up to four pixels.
+  std::vector<Color> corner(size_t(cw) * ch);
+  runTiles(
+      cw, ch, 16, threads,
+      [&](const TileRect &r, int worker) {
+        uint64_t &counter = rays[size_t(worker) * 8];
+        for (int y = r.y0; y < r.y1; ++y)
+          for (int x = r.x0; x < r.x1; ++x)
+            corner[size_t(y) * cw + x] = sample(uint32_t(x0 + x) * f, uint32_t(y0 + y) * f, counter);
+      },
+      tick ? std::function<void(double)>([&](double t) { tick(0.5 * t); }) : std::function<void(double)>());
+
+  // Pass 2: the pixels, split where their corners disagree. Tiles shrink
+  // with the depth so that a tile's finest grid stays within 257 x 257 points.
+  const int tileSize = std::max(2, 16 >> std::max(0, depth - 4));
+  std::vector<uint32_t> traced(size_t(width) * height, 0);
+  std::vector<std::unique_ptr<TileSquares>> workers(size_t(resolveThreadCount(threads)));
+  runTiles(
+      width, height, tileSize, threads,
+      [&](const TileRect &r, int worker) {
+        uint64_t &counter = rays[size_t(worker) * 8];
+        std::unique_ptr<TileSquares> &squares = workers[size_t(worker)];
+        if (!squares) squares = std::make_unique<TileSquares>(sample, options.aaThreshold, tileSize, corner, cw);
+        squares->startTile(r.x0, r.y0, uint32_t(x0 + r.x0) * f, uint32_t(y0 + r.y0) * f);
+        for (int y = r.y0; y < r.y1; ++y) {
+          for (int x = r.x0; x < r.x1; ++x) {
+            uint32_t n = 0;
+            image.at(x, y) = squares->pixel(x, y, n, counter);
+            traced[size_t(y) * width + x] = n;
+          }
+        }
+      },
+      tick ? std::function<void(double)>([&](double t) { tick(0.5 + 0.5 * t); }) : std::function<void(double)>());
+
+  if (result) {
+    double total = double(cw) * ch;
+    for (uint32_t &n : traced) {
+      total += n;
+      n += 1;
+    }
+    result->samples = std::move(traced);
+    result->meanSamples = total / (double(width) * height);
+  }
+}
+
+} // namespace imagin

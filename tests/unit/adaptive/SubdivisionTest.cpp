@@ -1,0 +1,196 @@
+// Antialiasing by recursive subdivision (--aa-depth, --aa-threshold): the
+// contrast that splits a square, one shared sample a pixel where the picture
+// is flat, refinement along edges only, pictures that depend neither on the
+// thread count nor on the crop, and what it buys against uniform sampling on
+// a picture of hard edges.
+#include "TestScenes.h"
+
+#include "runtime/render/RenderImage.h"
+#include "runtime/render/SubdivisionSampler.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace imagin;
+
+namespace {
+
+Image renderScene(const Scene &s, RenderOptions o, RenderStats &stats, int threads = 2) {
+  o.quiet = true;
+  o.threads = threads;
+  Image img;
+  std::string error;
+  EXPECT_TRUE(renderImage(s, o, img, error, &stats)) << error;
+  return img;
+}
+
+double squaredError(const Image &a, const Image &b) {
+  double se = 0;
+  for (size_t p = 0; p < a.pixels.size(); ++p)
+    for (int c = 0; c < 3; ++c) {
+      double d = std::clamp(a.pixels[p][c], 0.0, 1.0) - std::clamp(b.pixels[p][c], 0.0, 1.0);
+      se += d * d;
+    }
+  return se;
+}
+
+Scene flatScene() {
+  Scene s;
+  Camera c;
+  c.location = {0, -5, 0};
+  c.lookAt = {0, 0, 0};
+  s.camera = c;
+  s.background.color = {0.2, 0.4, 0.6};
+  return s;
+}
+
+} // namespace
+
+TEST(SubdivisionContrast, LargestDisplayedDifferenceOfAChannel) {
+  const Color grey{0.5, 0.5, 0.5};
+  EXPECT_EQ(subdivisionContrast(grey, grey, grey, grey), 0.0);
+  EXPECT_NEAR(subdivisionContrast(grey, grey, grey, Color{0.5, 0.8, 0.45}), 0.3, 1e-12);
+  EXPECT_NEAR(subdivisionContrast(Color{0.1, 0, 0}, grey, Color{0.5, 0.5, 0.9}, grey), 0.9, 1e-12);
+  // Only what is displayed: beyond 1 (or below 0) nothing differs; not a number counts as 0.
+  EXPECT_EQ(subdivisionContrast(Color{2, 2, 2}, Color{7, 1, 1}, Color{1, 3, 1}, Color{1, 1, 9}), 0.0);
+  EXPECT_NEAR(subdivisionContrast(Color{NAN, 0.2, 0.2}, Color{0.2, 0.2, 0.2}, Color{0.2, 0.2, 0.2},
+                                  Color{0.2, 0.2, 0.2}),
+              0.2, 1e-12);
+}
+
+TEST(SubdivisionRender, AFlatPictureTakesOneSharedSampleAPixel) {
+  Scene s = flatScene();
+  RenderOptions o;
+  o.width = 20;
+  o.height = 14;
+  o.aaDepth = 4;
+  o.aaThreshold = 0.01;
+  RenderStats stats;
+  Image img = renderScene(s, o, stats);
+  // The corners only: (20 + 1)(14 + 1) samples for 280 pixels; no square split.
+  EXPECT_DOUBLE_EQ(stats.samplesPerPixel, 21.0 * 15.0 / 280.0);
+  EXPECT_EQ(stats.rays, uint64_t(21 * 15));
+  ASSERT_EQ(stats.adaptiveSamples.size(), img.pixels.size());
+  for (uint32_t n : stats.adaptiveSamples) EXPECT_EQ(n, 1u);
+  for (const Color &c : img.pixels) EXPECT_EQ(c, (Color{0.2, 0.4, 0.6}));
+}
+
+TEST(SubdivisionRender, SplitsAlongEdgesOnlyAndConvergesWithDepth) {
+  Scene scene = adaptive_test::sharpEdgesScene();
+  RenderOptions o;
+  o.width = 64;
+  o.height = 48;
+  o.spp = 256;
+  o.seed = 99;
+  RenderStats refStats;
+  Image reference = renderScene(scene, o, refStats);
+
+  o.spp = 1;
+  o.seed = 0;
+  o.aaThreshold = 0.05;
+  double previous = 1e300, previousSamples = 0;
+  for (int depth = 1; depth <= 4; ++depth) {
+    o.aaDepth = depth;
+    RenderStats stats;
+    Image img = renderScene(scene, o, stats);
+    const double se = squaredError(img, reference);
+    // Deeper: more samples, closer to the reference.
+    EXPECT_GT(stats.samplesPerPixel, previousSamples) << depth;
+    EXPECT_LT(se, previous) << depth;
+    previous = se;
+    previousSamples = stats.samplesPerPixel;
+    // Most pixels are flat and keep their corners; a split pixel takes at
+    // most the (2^depth + 1)^2 - 4 points of its finest grid, plus its corner.
+    int flat = 0;
+    for (uint32_t n : stats.adaptiveSamples) {
+      flat += n == 1;
+      EXPECT_LE(n, uint32_t((1 << depth) + 1) * uint32_t((1 << depth) + 1) - 3) << depth;
+    }
+    EXPECT_GT(flat, int(img.pixels.size()) / 2) << depth;
+  }
+
+  // Against uniform sampling at the same mean cost, rounded up: closer to the
+  // reference. (Measured: depth 3, 5.1 samples a pixel, squared error 0.14
+  // against uniform 6 spp's 0.64.)
+  o.aaDepth = 3;
+  RenderStats subdivided;
+  Image img = renderScene(scene, o, subdivided);
+  o.aaDepth = 0;
+  o.spp = int(std::ceil(subdivided.samplesPerPixel));
+  RenderStats uniformStats;
+  Image uniform = renderScene(scene, o, uniformStats);
+  EXPECT_LT(squaredError(img, reference), 0.5 * squaredError(uniform, reference));
+}
+
+TEST(SubdivisionRender, SameForEveryThreadCount) {
+  Scene scene = adaptive_test::sampledEffectsScene();
+  RenderOptions o;
+  o.width = 40;
+  o.height = 30;
+  o.aaDepth = 3;
+  o.aaThreshold = 0.05;
+  o.seed = 3;
+  RenderStats s1, s3;
+  Image one = renderScene(scene, o, s1, 1);
+  Image three = renderScene(scene, o, s3, 3);
+  EXPECT_EQ(s1.rays, s3.rays);
+  EXPECT_EQ(s1.adaptiveSamples, s3.adaptiveSamples);
+  for (size_t p = 0; p < one.pixels.size(); ++p) ASSERT_EQ(one.pixels[p], three.pixels[p]) << p;
+  // Another seed, another picture (the points' lens and light samples follow it).
+  o.seed = 4;
+  RenderStats s4;
+  Image other = renderScene(scene, o, s4, 2);
+  EXPECT_GT(squaredError(one, other), 0.0);
+}
+
+TEST(SubdivisionRender, ACropIsThatRegionOfTheWholePicture) {
+  Scene scene = adaptive_test::sharpEdgesScene();
+  RenderOptions o;
+  o.width = 48;
+  o.height = 36;
+  o.aaDepth = 3;
+  o.aaThreshold = 0.05;
+  RenderStats whole;
+  Image full = renderScene(scene, o, whole);
+  o.cropX = 13;
+  o.cropY = 7;
+  o.cropWidth = 21;
+  o.cropHeight = 17;
+  RenderStats part;
+  Image crop = renderScene(scene, o, part);
+  ASSERT_EQ(crop.width, 21);
+  ASSERT_EQ(crop.height, 17);
+  for (int y = 0; y < crop.height; ++y)
+    for (int x = 0; x < crop.width; ++x) ASSERT_EQ(crop.at(x, y), full.at(13 + x, 7 + y)) << x << "," << y;
+}
+
+TEST(SubdivisionRender, RejectsBadOptions) {
+  Scene scene = adaptive_test::sharpEdgesScene();
+  RenderOptions o;
+  o.width = 8;
+  o.height = 8;
+  o.quiet = true;
+  Image img;
+  std::string error;
+  for (int depth : {kSubdivisionMaxDepth + 1, 100}) {
+    o.aaDepth = depth;
+    error.clear();
+    EXPECT_FALSE(renderImage(scene, o, img, error)) << depth;
+    EXPECT_NE(error.find("--aa-depth"), std::string::npos) << error;
+  }
+  o.aaDepth = 2;
+  for (double t : {0.0, -1.0, double(NAN), double(INFINITY)}) {
+    o.aaThreshold = t;
+    error.clear();
+    EXPECT_FALSE(renderImage(scene, o, img, error)) << t;
+    EXPECT_NE(error.find("--aa-threshold"), std::string::npos) << error;
+  }
+  o.aaThreshold = 0.1;
+  o.sppMax = 16;
+  EXPECT_FALSE(renderImage(scene, o, img, error));
+  EXPECT_NE(error.find("--spp-max"), std::string::npos) << error;
+  o.sppMax = 0;
+  EXPECT_TRUE(renderImage(scene, o, img, error)) << error;
+}
