@@ -56,6 +56,15 @@ ADAPTIVE_SPP_MIN = 2
 ADAPTIVE_SPP_MAX = 64
 POVRAY_ADAPTIVE_THRESHOLD = 0.3
 
+# Antialiasing by recursive subdivision (imaginc --aa-depth D --aa-threshold
+# T, runtime/render/SubdivisionSampler.h), also one setting for every scene: a
+# ladder of (D, T) rungs ordered by the work they are expected to take (a
+# deeper split, or a lower threshold that splits more squares). It is the
+# scheme of POV-Ray's +AM2, so the two adaptive ladders compare like with like.
+SUBDIVISION_LADDER = [(1, 0.1), (2, 0.3), (2, 0.2), (2, 0.1), (3, 0.1)]
+SUBDIVISION_SMOKE_LADDER = [(1, 0.3)]
+SUBDIVISION_MAX_DEPTH = 6   # kSubdivisionMaxDepth: imaginc refuses deeper
+
 FONT_DIRS = ["/usr/share/fonts/truetype/dejavu", "/usr/share/fonts/dejavu",
              "/usr/share/fonts/TTF"]
 
@@ -236,6 +245,16 @@ def adaptive_args(error):
     return ["--spp-min", str(ADAPTIVE_SPP_MIN), "--spp-max", str(ADAPTIVE_SPP_MAX), "--error", "%g" % error]
 
 
+def subdivision_args(depth, threshold):
+    """imaginc's options for one rung of the subdivision ladder."""
+    return ["--aa-depth", str(depth), "--aa-threshold", "%g" % threshold]
+
+
+def subdivision_label(depth, threshold):
+    """The rung as the tables show it when imaginc prints no sample count."""
+    return "D%d T%g" % (depth, threshold)
+
+
 def povray_sampling_args(quality, adaptive_depth=None):
     """POV-Ray's antialiasing options. Uniform ladder (adaptive_depth None):
     quality 1 is no antialiasing; above, every pixel that differs at all from
@@ -262,12 +281,51 @@ def race_best(candidates):
     return min(inside or known, key=lambda c: c[1])
 
 
+# The race's modes of each renderer, as race_entry reads them from `modes`.
+RACE_MODES = dict(imaginc=("jit", "jit_adaptive", "jit_subdiv"),
+                  exe=("exe", "exe_adaptive", "exe_subdiv"),
+                  povray=("povray", "povray_adaptive"))
+
+
+def race_entry(scene, modes):
+    """One scene's race: modes maps each key of RACE_MODES' lists to the
+    (mode, time, how) of time_to_reach (a missing key: that mode was not
+    run). Each renderer's time is its best mode's (race_best), the ratios
+    POV-Ray's over imaginc's and over the executable's."""
+    entry = dict(scene=scene, modes=modes)
+    for renderer, keys in RACE_MODES.items():
+        entry[renderer] = race_best([modes[k] for k in keys if k in modes])
+    pov = entry["povray"][1]
+    entry["ratio"] = pov / entry["imaginc"][1] if pov and entry["imaginc"][1] else None
+    entry["exe_ratio"] = pov / entry["exe"][1] if pov and entry["exe"][1] else None
+    return entry
+
+
+def race_line(entry):
+    """The race of one scene on one line: each renderer's best time and its
+    mode, then every mode's time."""
+    def best(c):
+        return "%s s (%s, %s)" % (fmt(c[1], 3), c[0], c[2]) if c[1] else "not reached"
+
+    every = " ".join("%s=%s%s" % (k, fmt(c[1], 3), " (extrapolated)" if c[2] == "extrapolated" else "")
+                     for k, c in entry["modes"].items())
+    return "%s: imaginc --jit %s, executable %s, POV-Ray %s; POV-Ray/jit %s, POV-Ray/exe %s; every mode: %s" % (
+        entry["scene"], best(entry["imaginc"]), best(entry["exe"]), best(entry["povray"]),
+        fmt(entry["ratio"], 3), fmt(entry["exe_ratio"], 3), every)
+
+
 def time_to_reach(points, target):
     """points: [(time, error)] in the order of the ladder. Returns (time,
     how) for the first crossing of `target`, interpolated in log-log between
     the rungs around it; extrapolated along the last two rungs (a power law)
     when the ladder never gets there. how: 'measured', 'interpolated',
-    'extrapolated' or None."""
+    'extrapolated' or None.
+
+    The adaptive and subdivision ladders are ordered by their settings, not
+    by time, and a rung may take longer than the next one. Where the rung
+    before the crossing took at least as long as the crossing rung, a line
+    between them would say the target costs more than a run that measured
+    reaching it: the crossing rung's own time is the answer then."""
     pts = [(t, e) for t, e in points if t and t > 0 and e is not None and e >= 0]
     if not pts:
         return None, None
@@ -276,7 +334,7 @@ def time_to_reach(points, target):
             if i == 0:
                 return t, "measured"
             t0, e0 = pts[i - 1]
-            if e0 <= 0 or e <= 0 or e0 == e:
+            if e0 <= 0 or e <= 0 or e0 == e or t0 >= t:
                 return t, "measured"
             f = (math.log(target) - math.log(e0)) / (math.log(e) - math.log(e0))
             return math.exp(math.log(t0) + f * (math.log(t) - math.log(t0))), "interpolated"
@@ -516,6 +574,56 @@ class Bench:
                 print("  %-11s %5d spp  %8.3f s  rmse %-10s flip %s" % (
                     mode, spp, r.wall, fmt(m.get("rmse")), fmt(m.get("flip"))), flush=True)
         self.run_adaptive(scene, info, ref)
+        self.run_subdivision(scene, info, ref)
+
+    def sampled_run(self, scene, info, ref, mode, exe, out, sampling, what):
+        """One render of the adaptive or subdivision ladder: --jit (exe None)
+        or the executable, with the common render args and `sampling`.
+        Returns (run, metrics, startup, render_s), or None when it failed."""
+        if exe:
+            cmd = [exe, "-o", out] + scene["render_args"] + self.render_common(1, self.args.seed) + sampling
+        else:
+            cmd = self.jit_cmd(scene, out, 1, self.args.seed, extra=sampling)
+        r = run_measured(cmd, timeout=self.args.timeout)
+        if not self.product(r, what):
+            return None
+        m = compare(self.tools, out, ref, self.failures) or {}
+        startup = info.get("exe_startup_s" if exe else "jit_startup_s")
+        render_s = None
+        if startup is not None and r.wall - startup > 0.02 * r.wall + 0.005:
+            render_s = r.wall - startup   # only a difference well above the timing noise
+        return r, m, startup, render_s
+
+    def run_subdivision(self, scene, info, ref):
+        """--jit, and the executable when there is one, over the subdivision
+        ladder (subdivision_args): modes jit-subdiv and exe-subdiv, with the
+        rung in aa_depth and aa_threshold, and spp the mean samples a pixel
+        when imaginc prints it (it is about 1 plus what the splits took, not
+        known in advance)."""
+        name = scene["name"]
+        w, h = self.args.size
+        runs = [("jit-subdiv", None)]
+        if info.get("exe"):
+            runs.append(("exe-subdiv", info["exe"]))
+        for depth, threshold in self.args.subdivision_ladder:
+            for mode, exe in runs:
+                out = os.path.join(self.pictures, "%s-%s-d%d-t%g.png" % (name, mode, depth, threshold))
+                done = self.sampled_run(scene, info, ref, mode, exe, out, subdivision_args(depth, threshold),
+                                        "%s %s %s" % (mode, name, subdivision_label(depth, threshold)))
+                if not done:
+                    continue
+                r, m, startup, render_s = done
+                stats = parse_stats(r.stdout + r.stderr)
+                mean_spp = stat_lookup(stats, "samples_per_pixel", "mean_samples", "mean_spp")
+                self.add_row(scene=name, mode=mode, spp=mean_spp, aa_depth=depth, aa_threshold=threshold,
+                             width=w, height=h, threads=self.args.threads or os.cpu_count(),
+                             wall_s=r.wall, compile_s=startup, render_s=render_s,
+                             render_estimated=render_s is not None, peak_rss_mb=r.maxrss_kb / 1024.0,
+                             rmse=m.get("rmse"), relmse=m.get("relmse"), flip=m.get("flip"),
+                             flip_max=m.get("flip_max"), worst=m.get("worst"), over_k=m.get("over_k"))
+                print("  %-12s %-9s %8.3f s  rmse %-10s flip %s" % (
+                    mode, subdivision_label(depth, threshold), r.wall, fmt(m.get("rmse")),
+                    fmt(m.get("flip"))), flush=True)
 
     def run_adaptive(self, scene, info, ref):
         """--jit, and the executable when there is one, over the adaptive
@@ -529,18 +637,11 @@ class Bench:
         for e in self.args.adaptive_ladder:
             for mode, exe in runs:
                 out = os.path.join(self.pictures, "%s-%s-e%g.png" % (name, mode, e))
-                if exe:
-                    cmd = [exe, "-o", out] + scene["render_args"] + self.render_common(1, self.args.seed) + adaptive_args(e)
-                else:
-                    cmd = self.jit_cmd(scene, out, 1, self.args.seed, extra=adaptive_args(e))
-                r = run_measured(cmd, timeout=self.args.timeout)
-                if not self.product(r, "%s %s E %g" % (mode, name, e)):
+                done = self.sampled_run(scene, info, ref, mode, exe, out, adaptive_args(e),
+                                        "%s %s E %g" % (mode, name, e))
+                if not done:
                     continue
-                m = compare(self.tools, out, ref, self.failures) or {}
-                startup = info.get("exe_startup_s" if exe else "jit_startup_s")
-                render_s = None
-                if startup is not None and r.wall - startup > 0.02 * r.wall + 0.005:
-                    render_s = r.wall - startup   # only a difference well above the timing noise
+                r, m, startup, render_s = done
                 self.add_row(scene=name, mode=mode, spp=ADAPTIVE_SPP_MAX, error_target=e,
                              width=w, height=h, threads=self.args.threads or os.cpu_count(),
                              wall_s=r.wall, compile_s=startup, render_s=render_s,
@@ -635,16 +736,16 @@ class Bench:
                 t, how = time_to_reach(points, RACE_TARGET_RMSE)
                 return mode, t, how
 
+            # The subdivision ladder goes through time_to_reach in its own
+            # order, like the adaptive one (rows are added in ladder order).
             modes = dict(jit=reach("uniform", ours("jit")), jit_adaptive=reach("adaptive", ours("jit-adaptive")),
+                         jit_subdiv=reach("subdivision", ours("jit-subdiv")),
                          exe=reach("uniform", ours("exe")), exe_adaptive=reach("adaptive", ours("exe-adaptive")),
+                         exe_subdiv=reach("subdivision", ours("exe-subdiv")),
                          povray=reach("uniform", pov_points), povray_adaptive=reach("adaptive", pov_adaptive))
-            best_ours = race_best([modes["jit"], modes["jit_adaptive"]])
-            best_exe = race_best([modes["exe"], modes["exe_adaptive"]])
-            best_pov = race_best([modes["povray"], modes["povray_adaptive"]])
-            ratio = best_pov[1] / best_ours[1] if best_ours[1] and best_pov[1] else None
-            exe_ratio = best_pov[1] / best_exe[1] if best_exe[1] and best_pov[1] else None
-            self.race.append(dict(scene=scene["name"], imaginc=best_ours, exe=best_exe, povray=best_pov,
-                                  modes=modes, ratio=ratio, exe_ratio=exe_ratio))
+            entry = race_entry(scene["name"], modes)
+            self.race.append(entry)
+            print("  race %s" % race_line(entry), flush=True)
 
     def povray_reference(self, scene, pov, work, quality, size):
         """POV-Ray's converged picture of a scene, kept in bench/.cache/ under
@@ -714,7 +815,7 @@ class Bench:
 
     def write_csv(self):
         path = os.path.join(self.args.out, "bench.csv")
-        fields = ["scene", "mode", "spp", "error_target", "povray_quality", "width", "height", "threads", "wall_s",
+        fields = ["scene", "mode", "spp", "error_target", "aa_depth", "aa_threshold", "povray_quality", "width", "height", "threads", "wall_s",
                   "compile_s", "render_s", "render_estimated", "parse_s", "evaluate_s", "optimise_s",
                   "codegen_s", "bvh_s", "rays", "rays_per_s", "peak_rss_mb", "rmse", "relmse",
                   "flip", "flip_max", "worst", "over_k", "same_as_jit"]
@@ -738,7 +839,8 @@ class Bench:
         made = []
         for scene in sorted({r["scene"] for r in self.rows}):
             series = []
-            for mode in ("jit", "jit-adaptive", "exe", "exe-adaptive", "jit-generic", "povray", "povray-adaptive"):
+            for mode in ("jit", "jit-adaptive", "jit-subdiv", "exe", "exe-adaptive", "exe-subdiv", "jit-generic",
+                         "povray", "povray-adaptive"):
                 pts = [(r["wall_s"], r["rmse"], r["flip"], r["spp"]) for r in self.rows
                        if r["scene"] == scene and r["mode"] == mode and r.get("rmse")]
                 if pts:
@@ -746,7 +848,9 @@ class Bench:
                     with open(dat, "w") as f:
                         f.write("# wall_s rmse flip spp\n")
                         for p in pts:
-                            f.write("%g %g %g %d\n" % (p[0], p[1], p[2] if p[2] is not None else float("nan"), p[3]))
+                            # A subdivision rung's spp is a mean, or unknown (nan) when imaginc does not print it.
+                            f.write("%g %g %g %g\n" % (p[0], p[1], p[2] if p[2] is not None else float("nan"),
+                                                         p[3] if p[3] is not None else float("nan")))
                     series.append((mode, dat))
             if not series:
                 continue
@@ -788,6 +892,9 @@ class Bench:
             spp = r["spp"]
             if r["mode"] in ("jit-adaptive", "exe-adaptive"):
                 spp = "%d-%d, E %g" % (ADAPTIVE_SPP_MIN, r["spp"], r["error_target"])
+            elif r["mode"] in ("jit-subdiv", "exe-subdiv"):
+                rung = subdivision_label(r["aa_depth"], r["aa_threshold"])
+                spp = rung if r.get("spp") is None else "%s (%s)" % (fmt(r["spp"], 3), rung)
             elif r["mode"] == "povray-adaptive":
                 spp = "+AM2 +R%d +A%g" % (r["povray_quality"], r["error_target"])
             add("| %s | %s | %s | %dx%d | %s | %s | %s | %s | %s | %s | %s |" % (
@@ -834,7 +941,8 @@ class Bench:
             add("")
             add("## The race against POV-Ray (time to RMSE %.2f against each one's own reference)" % RACE_TARGET_RMSE)
             add("")
-            add("Each renderer's best time over its sampling modes (uniform ladder or adaptive ladder):")
+            add("Each renderer's best time over its sampling modes (uniform, adaptive or, for imaginc, "
+                "subdivision ladder):")
             add("")
             add("| scene | imaginc --jit s | from | executable s | from | POV-Ray s | from | POV-Ray / imaginc --jit "
                 "| POV-Ray / executable |")
@@ -851,24 +959,29 @@ class Bench:
             add("")
             add("Every mode's time (s) to RMSE %.2f:" % RACE_TARGET_RMSE)
             add("")
-            add("| scene | imaginc uniform | imaginc adaptive | executable uniform | executable adaptive "
-                "| POV-Ray uniform | POV-Ray adaptive |")
-            add("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
+            add("| scene | imaginc uniform | imaginc adaptive | imaginc subdivision | executable uniform "
+                "| executable adaptive | executable subdivision | POV-Ray uniform | POV-Ray adaptive |")
+            add("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+            keys = RACE_MODES["imaginc"] + RACE_MODES["exe"] + RACE_MODES["povray"]
             for r in self.race:
                 m = r["modes"]
                 add("| %s | %s |" % (r["scene"], " | ".join(
                     "%s%s" % (fmt(m[k][1], 3), " (extrapolated)" if m[k][2] == "extrapolated" else "")
-                    for k in ("jit", "jit_adaptive", "exe", "exe_adaptive", "povray", "povray_adaptive"))))
+                    if k in m else "-" for k in keys)))
             add("")
             add("Times are whole commands (imaginc --jit: compiling included; the executable: rendering only; "
                 "POV-Ray: parsing included), interpolated in log-log between the ladder's rungs "
                 "(extrapolated along the last two when the ladder stops short). Uniform: imaginc --spp %s, "
                 "POV-Ray +A0.0 +AM1 grids %s. Adaptive, one setting for every scene: imaginc --spp-min %d "
                 "--spp-max %d --error E for E in %s; POV-Ray +AM2 +A%g +J, recursion depth +R in %s. "
+                "Subdivision, one setting for every scene: imaginc --aa-depth D --aa-threshold T "
+                "(pixel corners shared, a square split in four where its corners differ by more than T, "
+                "down to D levels: the scheme of POV-Ray's +AM2) for D:T in %s. "
                 "Target (issue 7): POV-Ray / imaginc at least 3, at least 10 on textures." % (
                     ",".join(map(str, self.args.ladder)), ",".join(map(str, self.args.povray_ladder)),
-                    ADAPTIVE_SPP_MIN, ADAPTIVE_SPP_MAX, ",".join("%g" % e for e in self.args.adaptive_ladder),
-                    POVRAY_ADAPTIVE_THRESHOLD, ",".join(map(str, self.args.povray_adaptive_ladder))))
+                    ADAPTIVE_SPP_MIN, ADAPTIVE_SPP_MAX, ",".join("%g" % e for e in self.args.adaptive_ladder) or "none",
+                    POVRAY_ADAPTIVE_THRESHOLD, ",".join(map(str, self.args.povray_adaptive_ladder)) or "none",
+                    format_subdivision_ladder(self.args.subdivision_ladder) or "none"))
         if self.scaling:
             add("")
             add("## Time per ray against object count (1 spp, %dx%d)" % tuple(self.args.size))
@@ -988,11 +1101,42 @@ def parse_floats(text):
     return values
 
 
+def parse_subdivision_ladder(text):
+    """'D:T,D:T,...' into [(D, T)]: D a whole number from 1 to
+    SUBDIVISION_MAX_DEPTH, T a positive finite number (imaginc's own limits,
+    checked here so that a typo fails before the first render)."""
+    rungs = []
+    for item in text.split(","):
+        if not item.strip():
+            continue
+        parts = item.split(":")
+        if len(parts) != 2:
+            raise argparse.ArgumentTypeError("expected DEPTH:THRESHOLD pairs separated by commas, not '%s'" % item)
+        try:
+            depth, threshold = int(parts[0]), float(parts[1])
+        except ValueError:
+            raise argparse.ArgumentTypeError("expected DEPTH:THRESHOLD pairs separated by commas, not '%s'" % item)
+        if not 1 <= depth <= SUBDIVISION_MAX_DEPTH:
+            raise argparse.ArgumentTypeError("a depth is from 1 to %d, not %d" % (SUBDIVISION_MAX_DEPTH, depth))
+        if not (threshold > 0 and math.isfinite(threshold)):
+            raise argparse.ArgumentTypeError("a threshold is a positive number, not '%s'" % parts[1])
+        rungs.append((depth, threshold))
+    if not rungs:
+        raise argparse.ArgumentTypeError("expected at least one DEPTH:THRESHOLD pair")
+    return rungs
+
+
+def format_subdivision_ladder(rungs):
+    return ",".join("%d:%g" % r for r in rungs)
+
+
 def parse_scaling(text):
     return [] if text.strip() == "0" else parse_ints(text)
 
 
-def main(argv=None):
+def parse_args(argv=None):
+    """The command line, with the defaults that depend on --smoke filled in
+    (apart from main so that the tests can read the ladders it sets)."""
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--smoke", action="store_true",
@@ -1017,6 +1161,11 @@ def main(argv=None):
                    help="error targets E of imaginc's adaptive runs (--spp-min %d --spp-max %d --error E; "
                    "default 0.08,0.04,0.02,0.01; smoke 0.08)" % (ADAPTIVE_SPP_MIN, ADAPTIVE_SPP_MAX))
     p.add_argument("--no-adaptive", action="store_true", help="skip both renderers' adaptive ladders")
+    p.add_argument("--subdivision-ladder", type=parse_subdivision_ladder,
+                   help="DEPTH:THRESHOLD rungs of imaginc's antialiasing by subdivision (--aa-depth D "
+                   "--aa-threshold T; default %s; smoke %s)" % (format_subdivision_ladder(SUBDIVISION_LADDER),
+                                                                format_subdivision_ladder(SUBDIVISION_SMOKE_LADDER)))
+    p.add_argument("--no-subdivision", action="store_true", help="skip imaginc's subdivision ladder")
     p.add_argument("--povray-adaptive-ladder", type=parse_ints,
                    help="recursion depths of POV-Ray's adaptive runs (+AM2 +A%g +RN; default 2,3,4; smoke 2)"
                    % POVRAY_ADAPTIVE_THRESHOLD)
@@ -1037,6 +1186,8 @@ def main(argv=None):
     args.povray_ladder = args.povray_ladder or ([1, 2] if smoke else [1, 2, 3, 4])
     args.adaptive_ladder = [] if args.no_adaptive else (args.adaptive_ladder or
                                                         ([0.08] if smoke else [0.08, 0.04, 0.02, 0.01]))
+    args.subdivision_ladder = [] if args.no_subdivision else (
+        args.subdivision_ladder or list(SUBDIVISION_SMOKE_LADDER if smoke else SUBDIVISION_LADDER))
     args.povray_adaptive_ladder = [] if args.no_adaptive else (args.povray_adaptive_ladder or
                                                                ([2] if smoke else [2, 3, 4]))
     # POV-Ray's reference, like imaginc's, takes at least 16 x the samples of
@@ -1047,7 +1198,12 @@ def main(argv=None):
     args.out = os.path.abspath(args.out or os.path.join(args.build_dir, "bench-smoke" if smoke else "bench"))
     if smoke:
         args.timeout = min(args.timeout, 120)
+    return args
 
+
+def main(argv=None):
+    args = parse_args(argv)
+    smoke = args.smoke
     tools = Tools(os.path.abspath(args.build_dir))
     for tool, target in ((tools.imaginc, "imaginc"), (tools.imgcompare, "imgcompare")):
         if not os.access(tool, os.X_OK):

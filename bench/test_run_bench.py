@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Unit tests of run_bench.py's own logic (the CTest test bench_logic):
 reading a compiler breakdown, the time to reach an error, and the race's
-sampling modes (each renderer's uniform and adaptive ladders, the best of them)."""
+sampling modes (each renderer's uniform and adaptive ladders, imaginc's
+subdivision ladder, the best of them)."""
 import os
 import sys
+import tempfile
 import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -25,6 +27,16 @@ class TimeToReach(unittest.TestCase):
         t, how = run_bench.time_to_reach([(1, 0.08), (4, 0.04)], 0.01)
         self.assertEqual(how, "extrapolated")
         self.assertAlmostEqual(t, 64.0, places=6)
+
+    def test_a_slower_rung_before_the_crossing_is_not_interpolated_from(self):
+        # Subdivision rungs are ordered by setting, not by time: 2:0.3 may cost
+        # less than 1:0.1. A line from a slower miss to a faster hit would put
+        # the target above a time measured reaching it (here 1.5 s).
+        self.assertEqual(run_bench.time_to_reach([(2.0, 0.02), (1.5, 0.008)], 0.01), (1.5, "measured"))
+        # The crossing is still the first in ladder order, as for the adaptive ladder.
+        t, how = run_bench.time_to_reach([(1.0, 0.02), (4.0, 0.005), (2.0, 0.004)], 0.01)
+        self.assertEqual(how, "interpolated")
+        self.assertAlmostEqual(t, 2.0, places=9)
 
     def test_no_convergence_gives_nothing(self):
         self.assertEqual(run_bench.time_to_reach([(1, 0.05), (4, 0.06)], 0.01), (None, None))
@@ -60,6 +72,95 @@ class RaceModes(unittest.TestCase):
         for bad in ("0", "-0.1", "x", "", "nan"):
             with self.assertRaises(Exception):
                 run_bench.parse_floats(bad)
+
+
+class Subdivision(unittest.TestCase):
+    def test_ladder_parsing(self):
+        self.assertEqual(run_bench.parse_subdivision_ladder("1:0.1, 2:0.3,3:0.05"),
+                         [(1, 0.1), (2, 0.3), (3, 0.05)])
+        self.assertEqual(run_bench.parse_subdivision_ladder("6:1"), [(6, 1.0)])
+        for bad in ("", "2", "2:", ":0.1", "0:0.1", "7:0.1", "2.5:0.1", "x:0.1", "2:0", "2:-0.1",
+                    "2:nan", "2:inf", "2:0.1:3", "2:0.1,3"):
+            with self.assertRaises(Exception, msg=bad):
+                run_bench.parse_subdivision_ladder(bad)
+
+    def test_ladder_defaults_and_options(self):
+        self.assertEqual(run_bench.parse_args([]).subdivision_ladder,
+                         [(1, 0.1), (2, 0.3), (2, 0.2), (2, 0.1), (3, 0.1)])
+        self.assertEqual(run_bench.parse_args(["--smoke"]).subdivision_ladder, [(1, 0.3)])
+        self.assertEqual(run_bench.parse_args(["--subdivision-ladder", "4:0.05"]).subdivision_ladder, [(4, 0.05)])
+        self.assertEqual(run_bench.parse_args(["--no-subdivision"]).subdivision_ladder, [])
+        # Skipping the adaptive ladders leaves subdivision alone, and the other way round.
+        a = run_bench.parse_args(["--no-adaptive"])
+        self.assertEqual((a.adaptive_ladder, len(a.subdivision_ladder)), ([], 5))
+        self.assertEqual(run_bench.parse_args(["--no-subdivision"]).adaptive_ladder, [0.08, 0.04, 0.02, 0.01])
+        self.assertEqual(run_bench.format_subdivision_ladder(run_bench.SUBDIVISION_LADDER),
+                         "1:0.1,2:0.3,2:0.2,2:0.1,3:0.1")
+
+    def test_rung_options(self):
+        self.assertEqual(run_bench.subdivision_args(3, 0.1), ["--aa-depth", "3", "--aa-threshold", "0.1"])
+        self.assertEqual(run_bench.subdivision_label(2, 0.25), "D2 T0.25")
+
+    def modes(self, **times):
+        """Every race mode not reached, but those given as key=(time, how)."""
+        kinds = dict(jit="uniform", exe="uniform", povray="uniform", jit_adaptive="adaptive",
+                     exe_adaptive="adaptive", povray_adaptive="adaptive", jit_subdiv="subdivision",
+                     exe_subdiv="subdivision")
+        return {k: (kind,) + times.get(k, (None, None)) for k, kind in kinds.items()}
+
+    def test_race_picks_subdivision_when_fastest(self):
+        e = run_bench.race_entry("csg", self.modes(jit=(1.2, "interpolated"), jit_adaptive=(0.9, "interpolated"),
+                                                   jit_subdiv=(0.5, "measured"), exe=(1.0, "interpolated"),
+                                                   exe_subdiv=(0.3, "interpolated"), povray=(2.0, "interpolated"),
+                                                   povray_adaptive=(1.5, "interpolated")))
+        self.assertEqual(e["imaginc"], ("subdivision", 0.5, "measured"))
+        self.assertEqual(e["exe"], ("subdivision", 0.3, "interpolated"))
+        self.assertEqual(e["povray"], ("adaptive", 1.5, "interpolated"))
+        self.assertAlmostEqual(e["ratio"], 3.0)
+        self.assertAlmostEqual(e["exe_ratio"], 5.0)
+
+    def test_race_keeps_a_faster_other_mode_and_distrusts_extrapolation(self):
+        e = run_bench.race_entry("w", self.modes(jit=(0.6, "interpolated"), jit_subdiv=(0.8, "interpolated"),
+                                                 exe_adaptive=(0.7, "interpolated"),
+                                                 exe_subdiv=(0.2, "extrapolated"), povray=(2.1, "measured")))
+        self.assertEqual(e["imaginc"], ("uniform", 0.6, "interpolated"))
+        self.assertEqual(e["exe"], ("adaptive", 0.7, "interpolated"))
+        self.assertAlmostEqual(e["ratio"], 3.5)
+
+    def test_race_without_the_executable_or_subdivision(self):
+        modes = self.modes(jit=(1.0, "interpolated"), povray=(2.0, "interpolated"))
+        del modes["jit_subdiv"], modes["exe_subdiv"]
+        e = run_bench.race_entry("s", modes)
+        self.assertEqual(e["imaginc"], ("uniform", 1.0, "interpolated"))
+        self.assertEqual(e["exe"], (None, None, None))
+        self.assertIsNone(e["exe_ratio"])
+
+    def test_tables_show_the_rung_and_every_mode(self):
+        with tempfile.TemporaryDirectory() as out:
+            args = run_bench.parse_args(["--out", out, "--no-adaptive"])
+            bench = run_bench.Bench(args, run_bench.Tools(out))
+            bench.add_row(scene="csg", mode="exe-subdiv", spp=None, aa_depth=3, aa_threshold=0.1, width=64,
+                          height=48, wall_s=0.25, rmse=0.009, relmse=0.1, flip=0.02)
+            bench.add_row(scene="csg", mode="jit-subdiv", spp=1.37, aa_depth=2, aa_threshold=0.2, width=64,
+                          height=48, wall_s=0.5, rmse=0.012, relmse=0.1, flip=0.03)
+            bench.race.append(run_bench.race_entry("csg", self.modes(
+                jit=(1.2, "interpolated"), jit_subdiv=(0.5, "interpolated"), exe_subdiv=(0.4, "extrapolated"),
+                povray=(2.0, "interpolated"))))
+            text = "\n".join(bench.summary_lines())
+            csv_path = bench.write_csv()
+            with open(csv_path) as f:
+                header = f.readline().strip().split(",")
+                first = f.readline().strip().split(",")
+        self.assertIn("| csg | exe-subdiv | D3 T0.1 |", text)
+        self.assertIn("| csg | jit-subdiv | 1.37 (D2 T0.2) |", text)
+        self.assertIn("imaginc subdivision | executable uniform | executable adaptive | executable subdivision", text)
+        # The best: --jit from subdivision; the executable has only an extrapolated time, shown as such.
+        self.assertIn("| csg | 0.5 | subdivision, interpolated | 0.4 | subdivision, extrapolated | 2 |", text)
+        self.assertIn("| csg | 1.2 | - | 0.5 | - | - | 0.4 (extrapolated) | 2 | - |", text)
+        self.assertIn("Subdivision, one setting for every scene: imaginc --aa-depth D --aa-threshold T", text)
+        self.assertIn("for D:T in 1:0.1,2:0.3,2:0.2,2:0.1,3:0.1.", text)
+        row = dict(zip(header, first))
+        self.assertEqual((row["mode"], row["aa_depth"], row["aa_threshold"], row["spp"]), ("exe-subdiv", "3", "0.1", ""))
 
 
 class ParseStats(unittest.TestCase):
