@@ -606,6 +606,7 @@ class Bench:
         if info.get("exe"):
             runs.append(("exe-subdiv", info["exe"]))
         for depth, threshold in self.args.subdivision_ladder:
+            jit_out = None   # --jit's picture of this rung, once rendered by this run (not an old file)
             for mode, exe in runs:
                 out = os.path.join(self.pictures, "%s-%s-d%d-t%g.png" % (name, mode, depth, threshold))
                 done = self.sampled_run(scene, info, ref, mode, exe, out, subdivision_args(depth, threshold),
@@ -615,7 +616,20 @@ class Bench:
                 r, m, startup, render_s = done
                 stats = parse_stats(r.stdout + r.stderr)
                 mean_spp = stat_lookup(stats, "samples_per_pixel", "mean_samples", "mean_spp")
+                same = None
+                if not exe:
+                    jit_out = out
+                elif jit_out:
+                    # Subdivision samples are drawn from their grid point alone, so the executable
+                    # must give --jit's pixels at the same rung (issue 3), as in uniform sampling.
+                    d = compare(self.tools, out, jit_out, self.failures) or {}
+                    same = d.get("worst") == 0
+                    if same is False:
+                        self.notes.append("%s at %s: the executable's picture differs from --jit's (worst "
+                                          "%s/255): issue 3 wants them identical" % (
+                                              name, subdivision_label(depth, threshold), d.get("worst")))
                 self.add_row(scene=name, mode=mode, spp=mean_spp, aa_depth=depth, aa_threshold=threshold,
+                             same_as_jit=same,
                              width=w, height=h, threads=self.args.threads or os.cpu_count(),
                              wall_s=r.wall, compile_s=startup, render_s=render_s,
                              render_estimated=render_s is not None, peak_rss_mb=r.maxrss_kb / 1024.0,
