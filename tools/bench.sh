@@ -12,6 +12,15 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${BUILD_DIR:-$root/build}"
+# A --build-dir given on the command line wins (and is passed on once).
+build_arg=(--build-dir "$build")
+args=("$@")
+for ((i = 0; i < ${#args[@]}; i++)); do
+  if [ "${args[i]}" = "--build-dir" ] && [ $((i + 1)) -lt ${#args[@]} ]; then
+    build="${args[i + 1]}"
+    build_arg=()
+  fi
+done
 jobs="${JOBS:-$(nproc)}"
 if [ ! -f "$build/build.ninja" ]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
@@ -22,4 +31,4 @@ case " $* " in
   *" --smoke "*|*" --help "*|*" -h "*|*" --results-md "*) ;;
   *) results=(--results-md "$root/bench/RESULTS.md") ;;
 esac
-exec python3 "$root/bench/run_bench.py" --build-dir "$build" "${results[@]}" "$@"
+exec python3 "$root/bench/run_bench.py" "${build_arg[@]}" "${results[@]}" "$@"
