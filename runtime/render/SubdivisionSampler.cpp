@@ -157,9 +157,11 @@ void renderSubdivided(const CameraModel &camera, const Integrator &integrator, c
       },
       tick ? std::function<void(double)>([&](double t) { tick(0.5 * t); }) : std::function<void(double)>());
 
-  // Pass 2: the pixels, split where their corners disagree. Tiles shrink
-  // with the depth so that a tile's finest grid stays within 257 x 257 points.
-  const int tileSize = std::max(2, 16 >> std::max(0, depth - 4));
+  // Pass 2: the pixels, split where their corners disagree. A point on the
+  // border of two tiles is traced by each: tiles are as large as a finest
+  // grid of 257 x 257 points allows, and at most 32 pixels (enough tiles to
+  // balance the threads).
+  const int tileSize = std::clamp(256 >> depth, 4, 32);
   std::vector<uint32_t> traced(size_t(width) * height, 0);
   std::vector<std::unique_ptr<TileSquares>> workers(size_t(resolveThreadCount(threads)));
   runTiles(
