@@ -4,9 +4,9 @@
 // The estimate. A pixel's samples are taken in rounds: round 0 takes samples
 // 0 … n0-1 (n0 = min(--spp-min, N), a power of two >= 2, 8 by default); a
 // later round adds the block count … count+b-1 with b = adaptiveBlock(count),
-// the largest power of two dividing count, at most count/2 from 8 on and
-// count itself below 8 (counts run 8, 12, 16, 24, 32, 48, 64, 96, 128, …;
-// from --spp-min 2: 2, 4, 8, 12, …; from 4: 4, 8, 12, …). Sample i of a pixel
+// the largest power of two dividing count, at most count/4 from 8 on and
+// count itself below 8 (counts run 8, 10, 12, 14, 16, 20, 24, 28, 32, 40, …,
+// 64, 80, …; from --spp-min 2: 2, 4, 8, 10, …; from 4: 4, 8, 10, …). Sample i of a pixel
 // is sample i of its Owen-scrambled Sobol' streams (PixelSampler), and any 2^k
 // consecutive indices from a multiple of 2^k are a complete (0,k,2)-net of
 // every 2D pair. Round 0 is [0, n0) and its halves [0, n0/2) and [n0/2, n0),

@@ -26,17 +26,18 @@ TEST(AdaptiveError, HalfTheDifferenceOfTheHalvesOverTheFloor) {
   EXPECT_EQ(adaptivePixelError({1.5, 2, 3}, {1.2, 9, 1}), 0.0);
 }
 
-TEST(AdaptiveBlock, AlignedBlocksOfHalfTheCountAtMost) {
+TEST(AdaptiveBlock, AlignedBlocksOfAQuarterOfTheCountAtMost) {
   uint32_t n = kAdaptiveFirstRound;
   std::vector<uint32_t> counts{n};
   while (n < 256) counts.push_back(n += adaptiveBlock(n));
-  EXPECT_EQ(counts, (std::vector<uint32_t>{8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256}));
+  EXPECT_EQ(counts, (std::vector<uint32_t>{8, 10, 12, 14, 16, 20, 24, 28, 32, 40, 48, 56, 64, 80, 96, 112, 128,
+                                           160, 192, 224, 256}));
   for (uint32_t c = 1; c < 5000; ++c) {
     uint32_t b = adaptiveBlock(c);
     EXPECT_EQ(c % b, 0u) << c;           // aligned: a net of its own
-    // From the default first round on, at most half the count; below it
-    // (a smaller --spp-min) a pixel may double.
-    EXPECT_LE(b, c >= uint32_t(kAdaptiveFirstRound) ? c / 2 : c) << c;
+    // From the default first round on, at most a quarter of the count;
+    // below it (a smaller --spp-min) a pixel may double.
+    EXPECT_LE(b, c >= uint32_t(kAdaptiveFirstRound) ? c / 4 : c) << c;
     EXPECT_EQ(b & (b - 1), 0u) << c;     // a power of two
   }
 }

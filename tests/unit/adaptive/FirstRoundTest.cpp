@@ -35,10 +35,10 @@ TEST(FirstRound, EveryLaterBlockIsAnAlignedNetAndSmallRoundsDouble) {
     while (c.back() < 64) c.push_back(c.back() + adaptiveBlock(c.back()));
     return c;
   };
-  EXPECT_EQ(counts(2), (std::vector<uint32_t>{2, 4, 8, 12, 16, 24, 32, 48, 64}));
-  EXPECT_EQ(counts(4), (std::vector<uint32_t>{4, 8, 12, 16, 24, 32, 48, 64}));
-  EXPECT_EQ(counts(8), (std::vector<uint32_t>{8, 12, 16, 24, 32, 48, 64}));
-  EXPECT_EQ(counts(32), (std::vector<uint32_t>{32, 48, 64}));
+  EXPECT_EQ(counts(2), (std::vector<uint32_t>{2, 4, 8, 10, 12, 14, 16, 20, 24, 28, 32, 40, 48, 56, 64}));
+  EXPECT_EQ(counts(4), (std::vector<uint32_t>{4, 8, 10, 12, 14, 16, 20, 24, 28, 32, 40, 48, 56, 64}));
+  EXPECT_EQ(counts(8), (std::vector<uint32_t>{8, 10, 12, 14, 16, 20, 24, 28, 32, 40, 48, 56, 64}));
+  EXPECT_EQ(counts(32), (std::vector<uint32_t>{32, 40, 48, 56, 64}));
   // From any power-of-two first round, every block [c, c + b) has b a power
   // of two dividing c: a complete (0, log2 b, 2)-net of the Sobol' streams.
   for (uint32_t first = 2; first <= 4096; first *= 2) {
@@ -167,8 +167,8 @@ TEST(FirstRoundRender, TwoSamplesFirstStillFindTheEdges) {
   EXPECT_GT(moved, 0);
   EXPECT_EQ(stoppedFarOff, 0);
   // Closer to the reference than uniform sampling at the same mean cost,
-  // rounded up: what a small first round is for. (Measured: from 2, 4.15
-  // samples a pixel, RMSE 0.0061; uniform 5 spp, 0.0101; from 8, 9.6 and 0.0039.)
+  // rounded up: what a small first round is for. (Measured: from 2, 4.13
+  // samples a pixel, RMSE 0.0061; uniform 5 spp, 0.0101; from 8, 9.1 and 0.0045.)
   o.sppMax = 0;
   o.spp = int(std::ceil(two.samplesPerPixel));
   RenderStats uniformStats;
