@@ -3,6 +3,8 @@
 
 #include "runtime/math/Vec3.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -21,6 +23,11 @@ struct Image {
 // Clamped to [0, 1] and rounded to the nearest of 2^bits - 1 levels, no
 // transfer curve (NOTES.md); NaN gives 0.
 uint16_t quantize(double v, int bits);
+
+// What a picture shows of a channel value before quantize() rounds it: clamped
+// to [0, 1], not a number as 0. The samplers judge errors and contrasts on it
+// (what is not displayed need not converge).
+inline double displayedValue(double v) { return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0; }
 
 // Writes PNG (8 or 16 bits a channel) or BMP (24 bits), chosen by the file's
 // extension (.bmp, else PNG), to a temporary file beside the target that is

@@ -9,18 +9,12 @@
 
 namespace imagin {
 
-namespace {
-
-double displayed(double v) { return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0; }
-
-} // namespace
-
 double adaptivePixelError(const Color &a, const Color &b) {
   double diff = 0, mean = 0;
   for (int c = 0; c < 3; ++c) {
-    double ca = displayed(a[c]), cb = displayed(b[c]);
+    double ca = displayedValue(a[c]), cb = displayedValue(b[c]);
     diff += std::fabs(ca - cb);
-    mean += displayed(0.5 * (a[c] + b[c]));
+    mean += displayedValue(0.5 * (a[c] + b[c]));
   }
   return (diff / 3) / 2 / std::max(kErrorFloor, mean / 3);
 }
@@ -63,7 +57,7 @@ std::vector<float> adaptiveEdgeError(const std::vector<Color> &mean, int width, 
         if (xx < 0 || yy < 0 || xx >= width || yy >= height) return;
         const Color &q = mean[size_t(yy) * width + xx];
         double d = 0;
-        for (int c = 0; c < 3; ++c) d += std::fabs(displayed(m[c]) - displayed(q[c]));
+        for (int c = 0; c < 3; ++c) d += std::fabs(displayedValue(m[c]) - displayedValue(q[c]));
         widest = std::max(widest, d / 3);
       };
       // The four neighbours sharing a side: an edge between two pixels lies

@@ -110,18 +110,15 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
   const int spp = options.spp;
 
   Progress progress(!options.quiet);
+  const std::function<void(double)> tick =
+      progress.enabled() ? std::function<void(double)>([&](double f) { progress.update(f); })
+                         : std::function<void(double)>();
   AdaptiveResult adaptiveResult;
   SubdivisionResult subdivisionResult;
   if (subdivided)
-    renderSubdivided(camera, integrator, opts, regionX, regionY, threads, image, rays,
-                     progress.enabled() ? std::function<void(double)>([&](double f) { progress.update(f); })
-                                        : std::function<void(double)>(),
-                     &subdivisionResult);
+    renderSubdivided(camera, integrator, opts, regionX, regionY, threads, image, rays, tick, &subdivisionResult);
   else if (adaptive)
-    renderAdaptive(camera, integrator, opts, threads, image, rays,
-                   progress.enabled() ? std::function<void(double)>([&](double f) { progress.update(f); })
-                                      : std::function<void(double)>(),
-                   &adaptiveResult);
+    renderAdaptive(camera, integrator, opts, threads, image, rays, tick, &adaptiveResult);
   else
   runTiles(
       regionWidth, regionHeight, 16, threads,
@@ -144,8 +141,7 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
           }
         }
       },
-      progress.enabled() ? std::function<void(double)>([&](double f) { progress.update(f); })
-                         : std::function<void(double)>());
+      tick);
   progress.finish();
 
   if (stats) {

@@ -12,8 +12,6 @@ namespace imagin {
 
 namespace {
 
-double displayed(double v) { return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0; }
-
 // Keeps the points' streams apart from the pixels' streams of --spp for the
 // same seed (they are never mixed in one picture, but a user comparing the
 // two modes should not see the same noise).
@@ -128,7 +126,7 @@ private:
 double subdivisionContrast(const Color &a, const Color &b, const Color &c, const Color &d) {
   double widest = 0;
   for (int k = 0; k < 3; ++k) {
-    double va = displayed(a[k]), vb = displayed(b[k]), vc = displayed(c[k]), vd = displayed(d[k]);
+    double va = displayedValue(a[k]), vb = displayedValue(b[k]), vc = displayedValue(c[k]), vd = displayedValue(d[k]);
     double hi = std::max(std::max(va, vb), std::max(vc, vd));
     double lo = std::min(std::min(va, vb), std::min(vc, vd));
     widest = std::max(widest, hi - lo);
