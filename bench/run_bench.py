@@ -594,6 +594,16 @@ class Bench:
             render_s = r.wall - startup   # only a difference well above the timing noise
         return r, m, startup, render_s
 
+    def add_sampled_row(self, name, mode, done, **rung):
+        """The CSV row of one sampled_run (`done`), with the rung's own columns."""
+        r, m, startup, render_s = done
+        w, h = self.args.size
+        self.add_row(scene=name, mode=mode, width=w, height=h, threads=self.args.threads or os.cpu_count(),
+                     wall_s=r.wall, compile_s=startup, render_s=render_s,
+                     render_estimated=render_s is not None, peak_rss_mb=r.maxrss_kb / 1024.0,
+                     rmse=m.get("rmse"), relmse=m.get("relmse"), flip=m.get("flip"),
+                     flip_max=m.get("flip_max"), worst=m.get("worst"), over_k=m.get("over_k"), **rung)
+
     def run_subdivision(self, scene, info, ref):
         """--jit, and the executable when there is one, over the subdivision
         ladder (subdivision_args): modes jit-subdiv and exe-subdiv, with the
@@ -601,7 +611,6 @@ class Bench:
         when imaginc prints it (it is about 1 plus what the splits took, not
         known in advance)."""
         name = scene["name"]
-        w, h = self.args.size
         runs = [("jit-subdiv", None)]
         if info.get("exe"):
             runs.append(("exe-subdiv", info["exe"]))
@@ -613,7 +622,7 @@ class Bench:
                                         "%s %s %s" % (mode, name, subdivision_label(depth, threshold)))
                 if not done:
                     continue
-                r, m, startup, render_s = done
+                r, m = done[0], done[1]
                 stats = parse_stats(r.stdout + r.stderr)
                 mean_spp = stat_lookup(stats, "samples_per_pixel", "mean_samples", "mean_spp")
                 same = None
@@ -628,13 +637,8 @@ class Bench:
                         self.notes.append("%s at %s: the executable's picture differs from --jit's (worst "
                                           "%s/255): issue 3 wants them identical" % (
                                               name, subdivision_label(depth, threshold), d.get("worst")))
-                self.add_row(scene=name, mode=mode, spp=mean_spp, aa_depth=depth, aa_threshold=threshold,
-                             same_as_jit=same,
-                             width=w, height=h, threads=self.args.threads or os.cpu_count(),
-                             wall_s=r.wall, compile_s=startup, render_s=render_s,
-                             render_estimated=render_s is not None, peak_rss_mb=r.maxrss_kb / 1024.0,
-                             rmse=m.get("rmse"), relmse=m.get("relmse"), flip=m.get("flip"),
-                             flip_max=m.get("flip_max"), worst=m.get("worst"), over_k=m.get("over_k"))
+                self.add_sampled_row(name, mode, done, spp=mean_spp, aa_depth=depth, aa_threshold=threshold,
+                                     same_as_jit=same)
                 print("  %-12s %-9s %8.3f s  rmse %-10s flip %s" % (
                     mode, subdivision_label(depth, threshold), r.wall, fmt(m.get("rmse")),
                     fmt(m.get("flip"))), flush=True)
@@ -644,7 +648,6 @@ class Bench:
         ladder (adaptive_args): modes jit-adaptive and exe-adaptive, spp the
         most a pixel may take, error_target E."""
         name = scene["name"]
-        w, h = self.args.size
         runs = [("jit-adaptive", None)]
         if info.get("exe"):
             runs.append(("exe-adaptive", info["exe"]))
@@ -655,13 +658,8 @@ class Bench:
                                         "%s %s E %g" % (mode, name, e))
                 if not done:
                     continue
-                r, m, startup, render_s = done
-                self.add_row(scene=name, mode=mode, spp=ADAPTIVE_SPP_MAX, error_target=e,
-                             width=w, height=h, threads=self.args.threads or os.cpu_count(),
-                             wall_s=r.wall, compile_s=startup, render_s=render_s,
-                             render_estimated=render_s is not None, peak_rss_mb=r.maxrss_kb / 1024.0,
-                             rmse=m.get("rmse"), relmse=m.get("relmse"), flip=m.get("flip"),
-                             flip_max=m.get("flip_max"), worst=m.get("worst"), over_k=m.get("over_k"))
+                r, m = done[0], done[1]
+                self.add_sampled_row(name, mode, done, spp=ADAPTIVE_SPP_MAX, error_target=e)
                 print("  %-12s E %-7g %8.3f s  rmse %-10s flip %s" % (
                     mode, e, r.wall, fmt(m.get("rmse")), fmt(m.get("flip"))), flush=True)
 
