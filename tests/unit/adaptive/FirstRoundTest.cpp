@@ -1,6 +1,7 @@
 // Adaptive sampling's first round (--spp-min): which sizes it takes, the
 // blocks that follow it, the edge estimate that stands in for the samples a
 // small first round lacks, and what that buys on a picture of hard edges.
+#include "TestRender.h"
 #include "TestScenes.h"
 
 #include "runtime/render/AdaptiveSampler.h"
@@ -87,14 +88,7 @@ TEST(EdgeError, DecidesForItsOwnPixelOnly) {
 
 namespace {
 
-Image renderScene(const Scene &s, RenderOptions o, RenderStats &stats, int threads = 2) {
-  o.quiet = true;
-  o.threads = threads;
-  Image img;
-  std::string error;
-  EXPECT_TRUE(renderImage(s, o, img, error, &stats)) << error;
-  return img;
-}
+using adaptive_test::renderScene;
 
 double channelError(const Color &a, const Color &b, int c) {
   return std::clamp(a[c], 0.0, 1.0) - std::clamp(b[c], 0.0, 1.0);
@@ -103,12 +97,7 @@ double channelError(const Color &a, const Color &b, int c) {
 } // namespace
 
 TEST(FirstRoundRender, AConstantPictureTakesExactlyTheFirstRound) {
-  Scene s;
-  Camera c;
-  c.location = {0, -5, 0};
-  c.lookAt = {0, 0, 0};
-  s.camera = c;
-  s.background.color = {0.2, 0.4, 0.6};
+  Scene s = adaptive_test::flatScene();
   RenderOptions o;
   o.width = 20;
   o.height = 14;

@@ -3,6 +3,7 @@
 // is flat, refinement along edges only, pictures that depend neither on the
 // thread count nor on the crop, and what it buys against uniform sampling on
 // a picture of hard edges.
+#include "TestRender.h"
 #include "TestScenes.h"
 
 #include "runtime/render/RenderImage.h"
@@ -17,33 +18,16 @@ using namespace imagin;
 
 namespace {
 
-Image renderScene(const Scene &s, RenderOptions o, RenderStats &stats, int threads = 2) {
-  o.quiet = true;
-  o.threads = threads;
-  Image img;
-  std::string error;
-  EXPECT_TRUE(renderImage(s, o, img, error, &stats)) << error;
-  return img;
-}
+using adaptive_test::renderScene;
 
 double squaredError(const Image &a, const Image &b) {
   double se = 0;
   for (size_t p = 0; p < a.pixels.size(); ++p)
     for (int c = 0; c < 3; ++c) {
-      double d = std::clamp(a.pixels[p][c], 0.0, 1.0) - std::clamp(b.pixels[p][c], 0.0, 1.0);
+      double d = displayedValue(a.pixels[p][c]) - displayedValue(b.pixels[p][c]);
       se += d * d;
     }
   return se;
-}
-
-Scene flatScene() {
-  Scene s;
-  Camera c;
-  c.location = {0, -5, 0};
-  c.lookAt = {0, 0, 0};
-  s.camera = c;
-  s.background.color = {0.2, 0.4, 0.6};
-  return s;
 }
 
 } // namespace
@@ -61,7 +45,7 @@ TEST(SubdivisionContrast, LargestDisplayedDifferenceOfAChannel) {
 }
 
 TEST(SubdivisionRender, AFlatPictureTakesOneSharedSampleAPixel) {
-  Scene s = flatScene();
+  Scene s = adaptive_test::flatScene();
   RenderOptions o;
   o.width = 20;
   o.height = 14;

@@ -66,6 +66,17 @@ inline Scene sampledEffectsScene() {
   return s;
 }
 
+// A picture of one color: a camera facing the empty sky, every ray the same.
+inline Scene flatScene() {
+  Scene s;
+  Camera c;
+  c.location = {0, -5, 0};
+  c.lookAt = {0, 0, 0};
+  s.camera = c;
+  s.background.color = {0.2, 0.4, 0.6};
+  return s;
+}
+
 // Nothing but hard edges: a pinhole camera, a point light of no size, and
 // matte spheres of strong colours in front of the sky and over a floor, so
 // that a pixel's samples differ only where an edge (of an object, or of a
