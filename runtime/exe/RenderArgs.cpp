@@ -152,7 +152,7 @@ RenderArgStatus parseRenderArg(int argc, char **argv, int &i, RenderArgs &args,
 
 bool checkRenderArgs(RenderArgs &args, std::string &error) {
   if (args.render.aaDepth > 0 && args.render.sppMax > 0) {
-    error = "--aa-depth and --spp-max are two ways of antialiasing: give one of them";
+    error = RenderOptions::kTwoAntialiasingModes;
     return false;
   }
   if (args.frames == 0) {

@@ -53,7 +53,7 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
     return false;
   }
   if (subdivided && adaptive) {
-    error = "--aa-depth and --spp-max are two ways of antialiasing: give one of them";
+    error = RenderOptions::kTwoAntialiasingModes;
     return false;
   }
   if (adaptive && !adaptiveFirstRoundValid(options.sppMin)) {

@@ -42,6 +42,10 @@ struct RenderOptions {
   // and the adaptive options are then not used.
   int aaDepth = 0;
   double aaThreshold = 0.1;
+  // Why aaDepth > 0 with sppMax > 0 is refused (renderImage, and the
+  // executables' option check, which refuses it before compiling anything).
+  static constexpr const char *kTwoAntialiasingModes =
+      "--aa-depth and --spp-max are two ways of antialiasing: give one of them";
   // Only the region [cropX, cropX + cropWidth) x [cropY, cropY + cropHeight)
   // of the width x height picture is rendered (`--tile`); the image is then of
   // the region's size and equal to that region of the whole picture, pixel for
