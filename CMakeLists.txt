@@ -32,6 +32,7 @@ set(IMAGINC_INCLUDE_DIR_BUILD "${CMAKE_SOURCE_DIR}/include")
 find_package(LLVM 19.1 CONFIG REQUIRED HINTS /usr/lib/llvm-19/lib/cmake/llvm)
 find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)   # PNG writing deflates strips in parallel itself (runtime/image/PngWrite.cpp)
 find_package(Threads REQUIRED)
 
 # Every target includes paths from the repository root: "ir/IR.h", "runtime/scene/Scene.h".

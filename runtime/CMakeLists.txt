@@ -20,7 +20,7 @@ file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/accel/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/texture/*.cpp)
 add_library(imagin_render STATIC ${RENDER_SOURCES})
-target_link_libraries(imagin_render PUBLIC imagin_scene imagin_math PNG::PNG Freetype::Freetype Threads::Threads)
+target_link_libraries(imagin_render PUBLIC imagin_scene imagin_math PNG::PNG ZLIB::ZLIB Freetype::Freetype Threads::Threads)
 
 # The main() of render executables: parses render options, builds the scene
 # (from embedded data or by running the compiled script), renders.

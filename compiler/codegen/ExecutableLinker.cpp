@@ -130,7 +130,7 @@ bool linkExecutable(const std::string &objectPath, const std::string &outputPath
   args.push_back("-Wl,--end-group");
   // -ldl where dlopen is not in the C library (FFmpeg is opened at run time, by imagin_video).
   for (const std::string &sys : split(IMAGIN_SYSTEM_LIBS, '|')) args.push_back(sys);
-  for (const char *sys : {"-lpng", "-lfreetype", "-lpthread", "-lm"}) args.push_back(sys);
+  for (const char *sys : {"-lpng", "-lz", "-lfreetype", "-lpthread", "-lm"}) args.push_back(sys);
 
   std::string log = objectPath + ".link.log";
   int status = run(args, log);

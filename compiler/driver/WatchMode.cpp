@@ -6,6 +6,7 @@
 #include "runtime/exe/SceneRunner.h"
 #include "runtime/image/Image.h"
 #include "runtime/render/RenderImage.h"
+#include "runtime/render/TileScheduler.h"
 
 #include <algorithm>
 #include <chrono>
@@ -155,6 +156,7 @@ private:
     };
     const int width = settings.render.width, height = settings.render.height;
     const int bits = settings.render.pngDepth == 16 ? 16 : 8;
+    const int threads = resolveThreadCount(settings.render.threads);
 
     // Coarse: 1/16 of the pixels, one sample each, no adaptive sampling.
     RenderOptions coarse = settings.render;
@@ -166,7 +168,7 @@ private:
     auto start = Clock::now();
     Image picture;
     if (!renderImage(*scene, coarse, picture, error, nullptr, warn) ||
-        !writeImage(enlarge(picture, width, height), output_, bits, error)) {
+        !writeImage(enlarge(picture, width, height), output_, bits, error, threads)) {
       reportSceneMessage(descriptor, settings, 0, "error", error);
       return 1;
     }
@@ -176,7 +178,7 @@ private:
 
     start = Clock::now();
     if (!renderImage(*scene, settings.render, picture, error, nullptr, {}) ||
-        !writeImage(picture, output_, bits, error)) {
+        !writeImage(picture, output_, bits, error, threads)) {
       reportSceneMessage(descriptor, settings, 0, "error", error);
       return 1;
     }

@@ -3,6 +3,7 @@
 
 #include "runtime/exe/FrameScenes.h"
 #include "runtime/render/RenderImage.h"
+#include "runtime/render/TileScheduler.h"
 #include "runtime/video/FrameSink.h"
 
 #include <chrono>
@@ -101,6 +102,7 @@ int renderFrames(const ImgCompiledScene &compiled, const SceneRunSettings &setti
   sinkOptions.video.fps = settings.fps;
   sinkOptions.video.codec = settings.codec;
   sinkOptions.pngDepth = settings.render.pngDepth;
+  sinkOptions.threads = resolveThreadCount(settings.render.threads);
   std::string error;
   // Opened before the first frame is traced, so a bad name or a missing
   // encoder is reported at once, not after the first render.

@@ -31,10 +31,12 @@ inline double displayedValue(double v) { return std::isfinite(v) ? std::clamp(v,
 
 // Writes PNG (8 or 16 bits a channel) or BMP (24 bits), chosen by the file's
 // extension (.bmp, else PNG), to a temporary file beside the target that is
-// then renamed over it, so a reader never sees half a picture.
-bool writeImage(const Image &image, const std::string &path, int pngBits, std::string &error);
+// then renamed over it, so a reader never sees half a picture. A PNG is
+// compressed on up to `threads` threads; its bytes do not depend on how many.
+bool writeImage(const Image &image, const std::string &path, int pngBits, std::string &error,
+                int threads = 1);
 
-bool writePng(const Image &image, const std::string &path, int bits, std::string &error);
+bool writePng(const Image &image, const std::string &path, int bits, std::string &error, int threads = 1);
 bool writeBmp(const Image &image, const std::string &path, std::string &error);
 
 // Reading back (tests, and bitmap textures later). Values in [0, 1]; `bits`

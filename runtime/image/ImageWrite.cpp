@@ -24,11 +24,12 @@ static bool isBmpPath(const std::string &path) {
   return ext == ".bmp";
 }
 
-bool writeImage(const Image &image, const std::string &path, int pngBits, std::string &error) {
+bool writeImage(const Image &image, const std::string &path, int pngBits, std::string &error,
+                int threads) {
   // The temporary name keeps the picture's extension first so that it matches
   // the repository's ignore pattern (*.png.tmp*).
   std::string tmp = path + ".tmp" + std::to_string(getpid());
-  bool ok = isBmpPath(path) ? writeBmp(image, tmp, error) : writePng(image, tmp, pngBits, error);
+  bool ok = isBmpPath(path) ? writeBmp(image, tmp, error) : writePng(image, tmp, pngBits, error, threads);
   if (!ok) {
     std::remove(tmp.c_str());
     return false;

@@ -1,4 +1,4 @@
-// PNG through libpng.
+// PNG reading through libpng (writing: PngWrite.cpp).
 #include "runtime/image/Image.h"
 
 #include <png.h>
@@ -16,57 +16,6 @@ struct FileCloser {
   void operator()(FILE *f) const { if (f) std::fclose(f); }
 };
 using FilePtr = std::unique_ptr<FILE, FileCloser>;
-}
-
-bool writePng(const Image &image, const std::string &path, int requestedBits, std::string &error) {
-  const int bits = requestedBits == 16 ? 16 : 8;
-  FilePtr f(std::fopen(path.c_str(), "wb"));
-  if (!f) {
-    error = "cannot write '" + path + "': " + std::strerror(errno);
-    return false;
-  }
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!png || !info) {
-    png_destroy_write_struct(&png, &info);
-    error = "cannot write '" + path + "': out of memory";
-    return false;
-  }
-  const int w = image.width, h = image.height;
-  const size_t rowBytes = size_t(w) * 3 * (bits / 8);
-  std::vector<unsigned char> row(rowBytes);
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    error = "cannot write '" + path + "': PNG encoding failed";
-    return false;
-  }
-  png_init_io(png, f.get());
-  png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), bits, PNG_COLOR_TYPE_RGB,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  for (int y = 0; y < h; ++y) {
-    unsigned char *o = row.data();
-    for (int x = 0; x < w; ++x) {
-      const Color &c = image.at(x, y);
-      for (int k = 0; k < 3; ++k) {
-        uint16_t q = quantize(c[k], bits);
-        if (bits == 16) {   // PNG stores samples big-endian
-          *o++ = (unsigned char)(q >> 8);
-          *o++ = (unsigned char)(q & 0xff);
-        } else {
-          *o++ = (unsigned char)q;
-        }
-      }
-    }
-    png_write_row(png, row.data());
-  }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  if (std::fflush(f.get()) != 0 || std::ferror(f.get())) {
-    error = "cannot write '" + path + "': " + std::strerror(errno);
-    return false;
-  }
-  return true;
 }
 
 bool readPng(const std::string &path, Image &image, std::string &error, int *bitsOut) {

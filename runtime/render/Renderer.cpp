@@ -180,7 +180,7 @@ bool renderWith(const ImgTracerVariant &tracer, const Scene &scene, const Render
   Image image;
   if (!renderImageWith(tracer, scene, options, image, error, stats, warn)) return false;
   int bits = options.pngDepth == 16 ? 16 : 8;
-  return writeImage(image, options.output, bits, error);
+  return writeImage(image, options.output, bits, error, resolveThreadCount(options.threads));
 }
 
 } // namespace imagin

@@ -17,6 +17,7 @@ std::unique_ptr<FrameSink> FrameSink::open(const std::string &output, int64_t fr
   sink->width_ = width;
   sink->height_ = height;
   sink->pngDepth_ = options.pngDepth == 16 ? 16 : 8;
+  sink->threads_ = options.threads;
   if (isVideoPath(output)) {
     sink->encoder_ = VideoEncoder::open(output, width, height, options.video, error);
     if (!sink->encoder_) return nullptr;
@@ -75,7 +76,7 @@ bool FrameSink::add(int64_t index, const Image &frame, std::string &error) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char &c : ext) c = char(std::tolower((unsigned char)c));
   bool ok = ext == ".bmp" ? writeBmp(frame, out.path(), error)
-                          : writePng(frame, out.path(), pngDepth_, error);
+                          : writePng(frame, out.path(), pngDepth_, error, threads_);
   return ok && out.commit(error);
 }
 

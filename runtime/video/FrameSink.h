@@ -16,6 +16,7 @@ namespace imagin {
 struct FrameSinkOptions {
   VideoEncoderOptions video;   // fps, codec
   int pngDepth = 8;            // numbered pictures: 8 or 16 bits a channel
+  int threads = 1;             // numbered pictures: PNG compression threads
 };
 
 class FrameSink {
@@ -44,7 +45,7 @@ private:
   std::string output_;
   std::optional<FramePattern> pattern_;
   std::unique_ptr<VideoEncoder> encoder_;
-  int width_ = 0, height_ = 0, pngDepth_ = 8;
+  int width_ = 0, height_ = 0, pngDepth_ = 8, threads_ = 1;
   int64_t nextVideoIndex_ = -1;
 };
 

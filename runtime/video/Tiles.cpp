@@ -82,7 +82,7 @@ std::optional<TileGrid> chooseTileGrid(int count, int width, int height, std::st
   return best;
 }
 
-std::optional<TileRect> tileRect(const TileSpec &spec, int width, int height,
+std::optional<TileBounds> tileRect(const TileSpec &spec, int width, int height,
                                  std::string &error) {
   if (spec.count < 1 || spec.index < 0 || spec.index >= spec.count) {
     error = "tile " + std::to_string(spec.index) + "/" + std::to_string(spec.count) +
@@ -93,7 +93,7 @@ std::optional<TileRect> tileRect(const TileSpec &spec, int width, int height,
   if (!grid) return std::nullopt;
   int64_t column = spec.index % grid->columns, row = spec.index / grid->columns;
   auto edge = [](int64_t k, int64_t size, int64_t parts) { return int(k * size / parts); };
-  TileRect r;
+  TileBounds r;
   r.x0 = edge(column, width, grid->columns);
   r.y0 = edge(row, height, grid->rows);
   r.width = edge(column + 1, width, grid->columns) - r.x0;
@@ -129,7 +129,7 @@ std::optional<TilePlacement> parseTilePlacement(const std::string &text, std::st
   return p;
 }
 
-Image cropImage(const Image &full, const TileRect &rect) {
+Image cropImage(const Image &full, const TileBounds &rect) {
   Image tile(rect.width, rect.height);
   for (int y = 0; y < rect.height; ++y)
     for (int x = 0; x < rect.width; ++x) tile.at(x, y) = full.at(rect.x0 + x, rect.y0 + y);

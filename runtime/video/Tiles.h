@@ -39,9 +39,9 @@ struct TileSpec {
   int index = 0, count = 1;   // 0 <= index < count
 };
 
-struct TileRect {
+struct TileBounds {
   int x0 = 0, y0 = 0, width = 0, height = 0;
-  bool operator==(const TileRect &) const = default;
+  bool operator==(const TileBounds &) const = default;
 };
 
 struct TileGrid {
@@ -56,7 +56,7 @@ std::optional<TileSpec> parseTileSpec(const std::string &text, std::string &erro
 std::optional<TileGrid> chooseTileGrid(int count, int width, int height, std::string &error);
 
 // Pixel bounds of tile `spec.index` (uses chooseTileGrid).
-std::optional<TileRect> tileRect(const TileSpec &spec, int width, int height,
+std::optional<TileBounds> tileRect(const TileSpec &spec, int width, int height,
                                  std::string &error);
 
 // What a tile file records.
@@ -70,7 +70,7 @@ std::string formatTilePlacement(const TilePlacement &p);
 std::optional<TilePlacement> parseTilePlacement(const std::string &text, std::string &error);
 
 // The pixels of `rect` of a full-size picture.
-Image cropImage(const Image &full, const TileRect &rect);
+Image cropImage(const Image &full, const TileBounds &rect);
 
 // Writes `tile` (already of the tile's size) as a PNG tile file, atomically.
 // Samples are quantised exactly as writePng does, so a merged picture equals

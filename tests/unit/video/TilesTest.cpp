@@ -57,7 +57,7 @@ TEST(TileGrid, NearSquareTiles) {
 // Every pixel belongs to exactly one tile, tiles are non-empty, and the
 // tiles of one row (column) of the grid share their vertical (horizontal)
 // bounds.
-TEST(TileRect, CoversEveryPixelOnce) {
+TEST(TileBounds, CoversEveryPixelOnce) {
   const int sizes[][2] = {{1, 1},   {2, 3},   {3, 3},   {17, 5},   {64, 48}, {640, 480},
                           {101, 7}, {7, 101}, {1, 400}, {1000, 1}, {333, 222}};
   for (auto [w, h] : sizes) {
@@ -101,15 +101,15 @@ TEST(TileRect, CoversEveryPixelOnce) {
   }
 }
 
-TEST(TileRect, RowMajorNumbering) {
+TEST(TileBounds, RowMajorNumbering) {
   std::string error;
   auto r0 = tileRect({0, 4}, 640, 480, error), r1 = tileRect({1, 4}, 640, 480, error),
        r2 = tileRect({2, 4}, 640, 480, error), r3 = tileRect({3, 4}, 640, 480, error);
   ASSERT_TRUE(r0 && r1 && r2 && r3);
-  EXPECT_EQ(*r0, (TileRect{0, 0, 320, 240}));
-  EXPECT_EQ(*r1, (TileRect{320, 0, 320, 240}));
-  EXPECT_EQ(*r2, (TileRect{0, 240, 320, 240}));
-  EXPECT_EQ(*r3, (TileRect{320, 240, 320, 240}));
+  EXPECT_EQ(*r0, (TileBounds{0, 0, 320, 240}));
+  EXPECT_EQ(*r1, (TileBounds{320, 0, 320, 240}));
+  EXPECT_EQ(*r2, (TileBounds{0, 240, 320, 240}));
+  EXPECT_EQ(*r3, (TileBounds{320, 240, 320, 240}));
   EXPECT_FALSE(tileRect({4, 4}, 640, 480, error));
 }
 

@@ -1,0 +1,252 @@
+// PNG writing, parallel and deterministic.
+//
+// libpng compresses a picture on one thread at zlib's default level with
+// every filter tried per row: 55 ms for a 640x480 picture on this project's
+// machines, a third of a quick render's whole command. Here the rows are cut
+// into strips of a fixed height; each strip is filtered and deflated on its
+// own (on any of `threads` workers) into a raw deflate stream ending on a
+// byte boundary (Z_SYNC_FLUSH), and the strips are joined, as pigz joins its
+// blocks, into one zlib stream whose Adler-32 is combined from theirs. The
+// strip height, the filter choice and the level depend on nothing but the
+// picture, so the file's bytes are the same for every thread count.
+#include "runtime/image/Image.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <thread>
+#include <vector>
+
+namespace imagin {
+
+namespace {
+
+// 32 rows: enough data per strip that starting a fresh dictionary costs
+// under 1% of the size, and 15 strips at 640x480 to balance two workers.
+constexpr int kStripRows = 32;
+// zlib level 2 with per-row filters: 8% larger than libpng's level 6, five
+// times faster (measured on the bench scenes' pictures).
+constexpr int kDeflateLevel = 2;
+
+void appendBigEndian32(std::vector<unsigned char> &out, uint32_t v) {
+  out.push_back((unsigned char)(v >> 24));
+  out.push_back((unsigned char)(v >> 16));
+  out.push_back((unsigned char)(v >> 8));
+  out.push_back((unsigned char)v);
+}
+
+// One chunk: length, type, data, CRC-32 of type and data.
+void appendChunk(std::vector<unsigned char> &out, const char type[4], const unsigned char *data, size_t n) {
+  appendBigEndian32(out, uint32_t(n));
+  size_t typeAt = out.size();
+  out.insert(out.end(), type, type + 4);
+  if (n) out.insert(out.end(), data, data + n);
+  uLong crc = crc32(0L, out.data() + typeAt, uInt(4 + n));
+  appendBigEndian32(out, uint32_t(crc));
+}
+
+// Row y as PNG stores it: RGB, 8 bits or 16 bits big-endian a sample.
+void quantizeRow(const Image &image, int y, int bits, unsigned char *o) {
+  for (int x = 0; x < image.width; ++x) {
+    const Color &c = image.at(x, y);
+    for (int k = 0; k < 3; ++k) {
+      uint16_t q = quantize(c[k], bits);
+      if (bits == 16) {
+        *o++ = (unsigned char)(q >> 8);
+        *o++ = (unsigned char)(q & 0xff);
+      } else {
+        *o++ = (unsigned char)q;
+      }
+    }
+  }
+}
+
+inline unsigned char paeth(int a, int b, int c) {
+  int p = a + b - c;
+  int pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+  if (pa <= pb && pa <= pc) return (unsigned char)a;
+  return (unsigned char)(pb <= pc ? b : c);
+}
+
+// Applies PNG filter `type` (0 none, 1 sub, 2 up, 3 average, 4 Paeth) to
+// `cur` with `prev` the row above (all zero for the first row).
+void applyFilter(int type, const unsigned char *cur, const unsigned char *prev, size_t n, int bpp,
+                 unsigned char *out) {
+  switch (type) {
+  case 0: std::memcpy(out, cur, n); break;
+  case 1:
+    for (size_t i = 0; i < n; ++i) out[i] = (unsigned char)(cur[i] - (i >= size_t(bpp) ? cur[i - bpp] : 0));
+    break;
+  case 2:
+    for (size_t i = 0; i < n; ++i) out[i] = (unsigned char)(cur[i] - prev[i]);
+    break;
+  case 3:
+    for (size_t i = 0; i < n; ++i) {
+      int left = i >= size_t(bpp) ? cur[i - bpp] : 0;
+      out[i] = (unsigned char)(cur[i] - ((left + prev[i]) >> 1));
+    }
+    break;
+  default:
+    for (size_t i = 0; i < n; ++i) {
+      int left = i >= size_t(bpp) ? cur[i - bpp] : 0, upLeft = i >= size_t(bpp) ? prev[i - bpp] : 0;
+      out[i] = (unsigned char)(cur[i] - paeth(left, prev[i], upLeft));
+    }
+    break;
+  }
+}
+
+// The filter the PNG specification recommends choosing per row (§12.8): the
+// one whose output, read as signed bytes, has the smallest sum of magnitudes.
+int chooseFilter(const unsigned char *cur, const unsigned char *prev, size_t n, int bpp, unsigned char *scratch) {
+  int best = 0;
+  uint64_t bestSum = UINT64_MAX;
+  for (int type = 0; type < 5; ++type) {
+    applyFilter(type, cur, prev, n, bpp, scratch);
+    uint64_t sum = 0;
+    for (size_t i = 0; i < n; ++i) sum += uint64_t(std::abs(int(int8_t(scratch[i]))));
+    if (sum < bestSum) bestSum = sum, best = type;
+  }
+  return best;
+}
+
+struct Strip {
+  std::vector<unsigned char> deflated;
+  uLong adler = 1;
+  size_t rawBytes = 0;
+  bool ok = false;
+};
+
+struct DeflateStream {
+  z_stream z{};
+  bool ready = false;
+  DeflateStream() {
+    ready = deflateInit2(&z, kDeflateLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) == Z_OK;
+  }
+  ~DeflateStream() {
+    if (ready) deflateEnd(&z);
+  }
+};
+
+// Filters rows [y0, y1) and deflates them; the last strip ends the stream.
+void encodeStrip(const Image &image, int bits, int y0, int y1, bool last, DeflateStream &stream, Strip &strip) {
+  const size_t rowBytes = size_t(image.width) * 3 * size_t(bits / 8);
+  const int bpp = 3 * (bits / 8);
+  std::vector<unsigned char> prev(rowBytes, 0), cur(rowBytes), scratch(rowBytes);
+  std::vector<unsigned char> raw((rowBytes + 1) * size_t(y1 - y0));
+  if (y0 > 0) quantizeRow(image, y0 - 1, bits, prev.data());
+  unsigned char *o = raw.data();
+  for (int y = y0; y < y1; ++y) {
+    quantizeRow(image, y, bits, cur.data());
+    int type = chooseFilter(cur.data(), prev.data(), rowBytes, bpp, scratch.data());
+    *o++ = (unsigned char)type;
+    applyFilter(type, cur.data(), prev.data(), rowBytes, bpp, o);
+    o += rowBytes;
+    std::swap(prev, cur);
+  }
+  strip.rawBytes = raw.size();
+  strip.adler = adler32(adler32(0L, Z_NULL, 0), raw.data(), uInt(raw.size()));
+
+  z_stream &z = stream.z;
+  if (!stream.ready || deflateReset(&z) != Z_OK) return;
+  // Room for the whole strip, the flush's empty stored block and slack.
+  strip.deflated.resize(deflateBound(&z, uLong(raw.size())) + 64);
+  z.next_in = raw.data();
+  z.avail_in = uInt(raw.size());
+  z.next_out = strip.deflated.data();
+  z.avail_out = uInt(strip.deflated.size());
+  const int flush = last ? Z_FINISH : Z_SYNC_FLUSH;
+  for (;;) {
+    int rc = deflate(&z, flush);
+    if (rc == Z_STREAM_ERROR) return;
+    if (last ? rc == Z_STREAM_END : (z.avail_in == 0 && z.avail_out > 0)) break;
+    if (z.avail_out == 0) {   // deflateBound is an upper bound; grow anyway rather than fail
+      size_t used = strip.deflated.size();
+      strip.deflated.resize(used * 2);
+      z.next_out = strip.deflated.data() + used;
+      z.avail_out = uInt(strip.deflated.size() - used);
+    } else if (rc == Z_BUF_ERROR) {
+      return;
+    }
+  }
+  strip.deflated.resize(strip.deflated.size() - z.avail_out);
+  strip.ok = true;
+}
+
+struct FileCloser {
+  void operator()(FILE *f) const { if (f) std::fclose(f); }
+};
+
+} // namespace
+
+bool writePng(const Image &image, const std::string &path, int requestedBits, std::string &error,
+              int threads) {
+  const int bits = requestedBits == 16 ? 16 : 8;
+  const int w = image.width, h = image.height;
+  if (w <= 0 || h <= 0) {
+    error = "cannot write '" + path + "': the picture is empty";
+    return false;
+  }
+  const int stripCount = (h + kStripRows - 1) / kStripRows;
+  std::vector<Strip> strips(static_cast<size_t>(stripCount));
+  std::atomic<int> next{0};
+  auto work = [&] {
+    DeflateStream stream;
+    for (int i; (i = next.fetch_add(1)) < stripCount;) {
+      int y0 = i * kStripRows, y1 = std::min(h, y0 + kStripRows);
+      encodeStrip(image, bits, y0, y1, i == stripCount - 1, stream, strips[size_t(i)]);
+    }
+  };
+  const int workers = std::clamp(threads, 1, stripCount);
+  {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < workers; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread &t : pool) t.join();
+  }
+
+  std::vector<unsigned char> out;
+  static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  out.insert(out.end(), signature, signature + 8);
+  std::vector<unsigned char> header;
+  appendBigEndian32(header, uint32_t(w));
+  appendBigEndian32(header, uint32_t(h));
+  header.insert(header.end(), {(unsigned char)bits, 2 /* RGB */, 0, 0, 0 /* not interlaced */});
+  appendChunk(out, "IHDR", header.data(), header.size());
+
+  // The zlib header: deflate, 32 KiB window, "fast" level; (CMF*256+FLG) % 31 == 0.
+  const unsigned char zlibHeader[2] = {0x78, 0x5e};
+  appendChunk(out, "IDAT", zlibHeader, 2);
+  uLong adler = 0;
+  for (size_t i = 0; i < strips.size(); ++i) {
+    const Strip &s = strips[i];
+    if (!s.ok) {
+      error = "cannot write '" + path + "': PNG compression failed";
+      return false;
+    }
+    adler = i == 0 ? s.adler : adler32_combine(adler, s.adler, z_off_t(s.rawBytes));
+    appendChunk(out, "IDAT", s.deflated.data(), s.deflated.size());
+  }
+  std::vector<unsigned char> trailer;
+  appendBigEndian32(trailer, uint32_t(adler));
+  appendChunk(out, "IDAT", trailer.data(), trailer.size());
+  appendChunk(out, "IEND", nullptr, 0);
+
+  std::unique_ptr<FILE, FileCloser> f(std::fopen(path.c_str(), "wb"));
+  if (!f) {
+    error = "cannot write '" + path + "': " + std::strerror(errno);
+    return false;
+  }
+  if (std::fwrite(out.data(), 1, out.size(), f.get()) != out.size() || std::fflush(f.get()) != 0) {
+    error = "cannot write '" + path + "': " + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
+} // namespace imagin
