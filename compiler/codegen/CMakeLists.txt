@@ -1,6 +1,7 @@
 # The LLVM back end. LLVM's headers stay private to this library: Codegen.h,
 # the seam, includes none of them.
 file(GLOB CODEGEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER CODEGEN_SOURCES EXCLUDE REGEX "BackendEntry\\.cpp$")   # the module's own (below)
 add_library(imagin_codegen STATIC ${CODEGEN_SOURCES})
 
 target_include_directories(imagin_codegen SYSTEM PRIVATE ${LLVM_INCLUDE_DIRS})
@@ -33,3 +34,19 @@ endforeach()
 list(JOIN system_libs "|" system_libs_joined)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/ExecutableLinker.cpp PROPERTIES
   COMPILE_DEFINITIONS "IMAGIN_RUNTIME_LIBS_BUILD=\"${runtime_paths_joined}\";IMAGIN_INSTALL_LIBDIR=\"${CMAKE_INSTALL_PREFIX}/lib/imaginc\";IMAGIN_SYSTEM_LIBS=\"${system_libs_joined}\"")
+
+# The back end as imaginc opens it (BackendApi.h): a shared module with the
+# code generator's objects and libLLVM, and nothing else. The runtime, IR,
+# evaluator and front-end symbols it uses are left undefined and bound, when
+# imaginc opens it, to imaginc's own (imaginc exports them), so the process
+# has one copy of the runtime and its state. The tests and benchmarks link
+# imagin_codegen statically instead.
+set_target_properties(imagin_codegen PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(imaginc_backend MODULE ${CMAKE_CURRENT_SOURCE_DIR}/BackendEntry.cpp)
+add_dependencies(imaginc_backend imagin_codegen)
+target_link_libraries(imaginc_backend PRIVATE
+  -Wl,--whole-archive $<TARGET_FILE:imagin_codegen> -Wl,--no-whole-archive LLVM)
+set_target_properties(imaginc_backend PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/imaginc
+  OUTPUT_NAME imaginc_backend)
+install(TARGETS imaginc_backend LIBRARY DESTINATION lib/imaginc)

@@ -1,6 +1,19 @@
-add_executable(imaginc main.cpp DriverOptions.cpp Pipeline.cpp WatchMode.cpp FileWatcher.cpp)
-target_link_libraries(imaginc PRIVATE imagin_frontend imagin_lower imagin_eval imagin_scene imagin_render
-                      imagin_codegen imagin_video)
+add_executable(imaginc main.cpp Backend.cpp DriverOptions.cpp Pipeline.cpp WatchMode.cpp FileWatcher.cpp)
+# imaginc does not link LLVM: the back end is a module it opens when a command
+# needs it (compiler/codegen/BackendApi.h). It carries every object of the
+# libraries below, and exports their symbols, for that module to bind to.
+set(driver_libs imagin_frontend imagin_lower imagin_eval imagin_exe_main imagin_video imagin_render
+    imagin_scene imagin_math imagin_ir)
+set(whole_archives "")
+foreach(lib ${driver_libs})
+  list(APPEND whole_archives "$<TARGET_FILE:${lib}>")
+endforeach()
+# The archives whole first; then as targets, for their own dependencies
+# (libpng, FreeType, zlib, threads) and the build order.
+target_link_libraries(imaginc PRIVATE -Wl,--whole-archive ${whole_archives} -Wl,--no-whole-archive
+                      ${driver_libs} ${CMAKE_DL_LIBS})
+set_target_properties(imaginc PROPERTIES ENABLE_EXPORTS ON)
+add_dependencies(imaginc imaginc_backend)
 target_compile_definitions(imaginc PRIVATE
   IMAGINC_SOURCE_INCLUDE_DIR="${CMAKE_SOURCE_DIR}/include"
   IMAGINC_VERSION="${PROJECT_VERSION}")

@@ -1,7 +1,7 @@
 // runPipeline and jitRenderNow (Pipeline.h).
 #include "compiler/driver/Pipeline.h"
 
-#include "compiler/codegen/JitCompiler.h"
+#include "compiler/driver/Backend.h"
 #include "compiler/frontend/Frontend.h"
 #include "compiler/lower/Lower.h"
 #include "ir/ClockDependence.h"
@@ -175,17 +175,22 @@ int runPipeline(const DriverOptions &opt, SourceManager &sources, Diagnostics &d
   input.searchPath = searchPath;
   input.sceneName = opt.scene;
   std::string error;
+  if (opt.action == Action::Jit) return jit(input);
+  const BackendApi *api = backend(error);
+  if (!api) {
+    std::cerr << "imaginc: error: " << error << "\n";
+    return 1;
+  }
   if (opt.action == Action::EmitLlvm) {
-    if (!emitLLVM(input, opt.codegen, std::cout, error)) {
+    if (!api->emitLLVM(input, opt.codegen, std::cout, error)) {
       std::cerr << "imaginc: error: " << error << "\n";
       return 1;
     }
     return 0;
   }
-  if (opt.action == Action::Jit) return jit(input);
   std::string exe = opt.run.render.output.empty() ? defaultOutput(opt.scene, "") : opt.run.render.output;
   if (exe == opt.scene) exe += ".out";
-  if (!compileExecutable(input, opt.codegen, exe, error)) {
+  if (!api->compileExecutable(input, opt.codegen, exe, error)) {
     std::cerr << "imaginc: error: " << error << "\n";
     return 1;
   }
@@ -195,7 +200,7 @@ int runPipeline(const DriverOptions &opt, SourceManager &sources, Diagnostics &d
 int jitRenderNow(const DriverOptions &opt, const CompileInput &input) {
   std::string error;
   CompileTimings t;
-  auto compiled = jitCompile(input, opt.codegen, error, &t);
+  auto compiled = backendJitCompile(input, opt.codegen, error, &t);
   if (!compiled) {
     std::cerr << "imaginc: error: " << error << "\n";
     return 1;

@@ -1,6 +1,6 @@
 #include "compiler/driver/WatchMode.h"
 
-#include "compiler/codegen/JitCompiler.h"
+#include "compiler/driver/Backend.h"
 #include "compiler/driver/FileWatcher.h"
 #include "compiler/driver/Pipeline.h"
 #include "runtime/exe/SceneRunner.h"
@@ -135,7 +135,7 @@ private:
 
   int preview(const CompileInput &input) {
     std::string error;
-    auto compiled = jitCompile(input, options_.codegen, error);
+    auto compiled = backendJitCompile(input, options_.codegen, error);
     if (!compiled) {
       std::cerr << "imaginc: error: " << error << "\n";
       return 1;

@@ -2,6 +2,7 @@
 // (Pipeline.h) once, or once per change of the scene in watch mode
 // (WatchMode.h); merge-tiles, encode-frames and video-info are sub-commands
 // of the video library (runtime/video/VideoCommands.h).
+#include "compiler/driver/Backend.h"
 #include "compiler/driver/DriverOptions.h"
 #include "compiler/driver/Pipeline.h"
 #include "compiler/driver/WatchMode.h"
@@ -40,6 +41,9 @@ int runDriver(int argc, char **argv) {
     std::cout << "imaginc " << IMAGINC_VERSION << "\n";
     return 0;
   }
+  // Executables and listings always need LLVM: open it while the scene is
+  // parsed and evaluated. (--jit opens it only when the scene cache misses.)
+  if (opt.watch || opt.action == Action::Compile || opt.action == Action::EmitLlvm) preloadBackend();
   if (opt.watch) return runWatchMode(opt);
 
   SourceManager sources;
