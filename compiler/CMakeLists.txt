@@ -1,4 +1,4 @@
-foreach(part frontend lower codegen driver)
+foreach(part frontend lower cache codegen driver)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

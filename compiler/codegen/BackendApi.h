@@ -18,7 +18,7 @@
 
 namespace imagin {
 
-#define IMAGINC_BACKEND_API_VERSION 1u
+#define IMAGINC_BACKEND_API_VERSION 2u
 #define IMAGINC_BACKEND_API_SYMBOL "imagin_backend_api"
 
 struct BackendApi {
@@ -32,6 +32,9 @@ struct BackendApi {
                             const std::string &outputPath, std::string &error);
   bool (*emitLLVM)(const CompileInput &input, const CodegenOptions &options, std::ostream &out,
                    std::string &error);
+  // The object file of a JitCompiledScene (objectCode()) into a shared object
+  // for the scene cache (compiler/cache/SceneCache.h).
+  bool (*linkSharedObject)(const std::string &objectPath, const std::string &outputPath, std::string &error);
 };
 
 } // namespace imagin

@@ -1,5 +1,6 @@
 // The table of BackendApi.h, exported by libimaginc_backend.so.
 #include "compiler/codegen/BackendApi.h"
+#include "compiler/codegen/ExecutableLinker.h"
 
 namespace imagin {
 namespace {
@@ -11,7 +12,8 @@ JitCompiledScene *jitCompileRaw(const CompileInput &input, const CodegenOptions 
 
 void destroyJit(JitCompiledScene *scene) { delete scene; }
 
-const BackendApi kApi = {IMAGINC_BACKEND_API_VERSION, jitCompileRaw, destroyJit, compileExecutable, emitLLVM};
+const BackendApi kApi = {IMAGINC_BACKEND_API_VERSION, jitCompileRaw, destroyJit, compileExecutable, emitLLVM,
+                         codegen::linkSharedObject};
 
 } // namespace
 } // namespace imagin

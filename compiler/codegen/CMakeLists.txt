@@ -9,7 +9,7 @@ separate_arguments(IMAGIN_LLVM_DEFINITIONS NATIVE_COMMAND "${LLVM_DEFINITIONS}")
 target_compile_options(imagin_codegen PRIVATE ${IMAGIN_LLVM_DEFINITIONS})
 # The single shared libLLVM (toolchain.md): fast links, no static components.
 # imagin_exe_main: the scene runner and render options jitRender shares with executables.
-target_link_libraries(imagin_codegen PUBLIC imagin_exe_main imagin_render imagin_scene imagin_ir PRIVATE LLVM)
+target_link_libraries(imagin_codegen PUBLIC imagin_cache imagin_exe_main imagin_render imagin_scene imagin_ir PRIVATE LLVM)
 if(TARGET imagin_eval)
   target_link_libraries(imagin_codegen PUBLIC imagin_eval)
   target_compile_definitions(imagin_codegen PRIVATE IMAGIN_HAVE_EVAL=1)

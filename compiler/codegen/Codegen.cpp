@@ -221,8 +221,9 @@ std::unique_ptr<JitCompiledScene> jitCompile(const CompileInput &input, const Co
   // Compiled here (or taken from the cache) rather than by the JIT's own
   // compile layer, so that the object can be kept.
   std::unique_ptr<llvm::MemoryBuffer> object;
-  if (!objectOf(built, jit.targetMachine(), cache, object, error) || !jit.addObject(std::move(object), error))
-    return nullptr;
+  if (!objectOf(built, jit.targetMachine(), cache, object, error)) return nullptr;
+  result->object_ = object->getBuffer().str();
+  if (!jit.addObject(std::move(object), error)) return nullptr;
   result->descriptor_ =
       static_cast<const ImgCompiledScene *>(jit.lookup(codegen::kDescriptorSymbol, error));
   t.codegen = secondsSince(start);

@@ -145,4 +145,27 @@ bool linkExecutable(const std::string &objectPath, const std::string &outputPath
   return true;
 }
 
+bool linkSharedObject(const std::string &objectPath, const std::string &outputPath, std::string &error) {
+  // No libraries: the module's undefined symbols (the runtime's img_*
+  // functions, the tracer variants, libm) are bound when imaginc opens it,
+  // to imaginc's own exports and the libraries imaginc already has loaded.
+  std::vector<std::string> args;
+  std::error_code ec;
+  if (fs::exists("/usr/lib/llvm-19/bin/ld.lld", ec)) {
+    args = {"/usr/lib/llvm-19/bin/ld.lld", "-shared", "--strip-debug", objectPath, "-o", outputPath};
+  } else {
+    const char *cxx = std::getenv("IMAGINC_CXX");
+    args = {cxx && *cxx ? cxx : "c++", "-shared", "-nostdlib", "-Wl,--strip-debug", objectPath, "-o", outputPath};
+  }
+  std::string log = objectPath + ".link.log";
+  int status = run(args, log);
+  std::string output = readAll(log);
+  fs::remove(log, ec);
+  if (status != 0) {
+    error = "linking the shared object failed (" + args[0] + ")" + (output.empty() ? "" : ":\n" + output);
+    return false;
+  }
+  return true;
+}
+
 } // namespace imagin::codegen

@@ -15,4 +15,8 @@ std::vector<std::string> findRuntimeLibraries(std::string &error);
 bool linkExecutable(const std::string &objectPath, const std::string &outputPath,
                     std::string &error);
 
+// Links `objectPath` (position-independent code) into a shared object that
+// binds its undefined symbols when it is opened (the --jit scene cache).
+bool linkSharedObject(const std::string &objectPath, const std::string &outputPath, std::string &error);
+
 } // namespace imagin::codegen

@@ -39,6 +39,9 @@ public:
   // when the scene is built by the script at run time.
   const Scene *staticScene() const { return scene_ ? &*scene_ : nullptr; }
   const CodegenSummary &summary() const { return summary_; }
+  // The object file the JIT linked (position-independent), for the scene
+  // cache to keep as a shared object.
+  const std::string &objectCode() const { return object_; }
 
 private:
   friend std::unique_ptr<JitCompiledScene> jitCompile(const CompileInput &, const CodegenOptions &,
@@ -49,6 +52,7 @@ private:
   const ImgCompiledScene *descriptor_ = nullptr;
   std::optional<Scene> scene_;
   CodegenSummary summary_;
+  std::string object_;
 };
 
 std::unique_ptr<JitCompiledScene> jitCompile(const CompileInput &input, const CodegenOptions &options,

@@ -33,6 +33,9 @@ std::unique_ptr<JitSession> JitSession::create(const CodegenOptions &options, st
     return nullptr;
   }
   jtmb->setCodeGenOptLevel(jitCodegenLevel(options.optLevel));
+  // Position-independent, as for executables: the scene cache links the same
+  // object into a shared object that imaginc opens without LLVM.
+  jtmb->setRelocationModel(llvm::Reloc::PIC_);
   llvm::TargetOptions to;
   to.AllowFPOpFusion = llvm::FPOpFusion::Strict;   // as in the evaluator: no fma contraction
   jtmb->setOptions(to);

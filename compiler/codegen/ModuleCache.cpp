@@ -1,5 +1,7 @@
 #include "compiler/codegen/ModuleCache.h"
 
+#include "compiler/cache/CacheDirectory.h"
+
 #include <llvm/ADT/StringExtras.h>
 #include <llvm/Bitcode/BitcodeWriter.h>
 #include <llvm/Config/llvm-config.h>
@@ -31,38 +33,18 @@ std::string sha256(llvm::StringRef data) {
   return llvm::toHex(digest, /*LowerCase=*/true);
 }
 
-// Size and modification time of the running binary: changes with every build.
+// The build of the code generator: the back end module this code is in (or
+// the binary it is linked into); changes with every build.
 std::string binaryIdentity() {
-  struct stat st;
-  if (::stat("/proc/self/exe", &st) != 0) return "unknown";
-  return std::to_string(st.st_size) + ":" + std::to_string(st.st_mtim.tv_sec) + "." +
-         std::to_string(st.st_mtim.tv_nsec);
-}
-
-void prune(const fs::path &dir) {
-  std::error_code ec;
-  std::vector<std::pair<fs::file_time_type, fs::path>> entries;
-  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
-    if (it->path().extension() == ".o") entries.push_back({it->last_write_time(ec), it->path()});
-  if (entries.size() <= kMaxEntries) return;
-  std::sort(entries.begin(), entries.end());
-  for (size_t i = 0; i + kMaxEntries < entries.size(); ++i) fs::remove(entries[i].second, ec);
+  static const std::string identity = identityOfCodeAt(reinterpret_cast<const void *>(&sha256));
+  return identity;
 }
 
 } // namespace
 
 ModuleCache ModuleCache::fromEnvironment(bool enabled) {
   ModuleCache cache;
-  if (!enabled) return cache;
-  const char *explicitDir = std::getenv("IMAGINC_CACHE_DIR");
-  if (explicitDir && std::string(explicitDir) == "off") return cache;
-  if (explicitDir && *explicitDir) {
-    cache.directory_ = explicitDir;
-  } else if (const char *xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) {
-    cache.directory_ = std::string(xdg) + "/imaginc";
-  } else if (const char *home = std::getenv("HOME"); home && *home) {
-    cache.directory_ = std::string(home) + "/.cache/imaginc";
-  }
+  cache.directory_ = cacheDirectory(enabled);
   return cache;
 }
 
@@ -117,7 +99,7 @@ void ModuleCache::store(const std::string &key, llvm::StringRef object) const {
     fs::remove(partial, ec);
     return;
   }
-  prune(dir);
+  pruneCache(dir.string(), ".o", kMaxEntries);
 }
 
 } // namespace imagin::codegen

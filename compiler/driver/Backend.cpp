@@ -19,7 +19,9 @@ struct Loaded {
   std::string error;
 };
 
-std::string modulePath() {
+} // namespace
+
+std::string backendModulePath() {
   if (const char *explicitPath = std::getenv("IMAGINC_BACKEND"); explicitPath && *explicitPath)
     return explicitPath;
   std::error_code ec;
@@ -28,9 +30,11 @@ std::string modulePath() {
   return (self.parent_path().parent_path() / "lib" / "imaginc" / "libimaginc_backend.so").string();
 }
 
+namespace {
+
 Loaded load() {
   Loaded result;
-  const std::string path = modulePath();
+  const std::string path = backendModulePath();
   // RTLD_NOW: a missing symbol is an error now, not a crash mid-compile.
   void *handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {

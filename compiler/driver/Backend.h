@@ -14,6 +14,9 @@ namespace imagin {
 // IMAGINC_BACKEND names it. Opened once; later calls return the same table.
 const BackendApi *backend(std::string &error);
 
+// Where the back end module is looked for (what backend() opens).
+std::string backendModulePath();
+
 // Starts opening the back end on another thread, for a command that will
 // need it: libLLVM is mapped and relocated while this thread parses and
 // evaluates the scene. backend() then waits for it.

@@ -2,7 +2,7 @@ add_executable(imaginc main.cpp Backend.cpp DriverOptions.cpp Pipeline.cpp Watch
 # imaginc does not link LLVM: the back end is a module it opens when a command
 # needs it (compiler/codegen/BackendApi.h). It carries every object of the
 # libraries below, and exports their symbols, for that module to bind to.
-set(driver_libs imagin_frontend imagin_lower imagin_eval imagin_exe_main imagin_video imagin_render
+set(driver_libs imagin_frontend imagin_lower imagin_cache imagin_eval imagin_exe_main imagin_video imagin_render
     imagin_scene imagin_math imagin_ir)
 set(whole_archives "")
 foreach(lib ${driver_libs})

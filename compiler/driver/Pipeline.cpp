@@ -1,6 +1,8 @@
 // runPipeline and jitRenderNow (Pipeline.h).
 #include "compiler/driver/Pipeline.h"
 
+#include "compiler/cache/CacheDirectory.h"
+#include "compiler/cache/SceneCache.h"
 #include "compiler/driver/Backend.h"
 #include "compiler/frontend/Frontend.h"
 #include "compiler/lower/Lower.h"
@@ -198,6 +200,32 @@ int runPipeline(const DriverOptions &opt, SourceManager &sources, Diagnostics &d
 }
 
 int jitRenderNow(const DriverOptions &opt, const CompileInput &input) {
+  const bool timing = std::getenv("IMAGINC_TIMING") != nullptr;
+  SceneRunSettings settings = sceneRunSettings(opt.run);
+  if (settings.render.output.empty())
+    settings.render.output = defaultPictureName(opt.scene, settings.frames);
+  settings.render.quiet = settings.render.quiet || !isatty(2);
+  // --no-specialize: the generic shaders and the all-features tracer.
+  settings.render.genericTracer = !opt.codegen.specialize;
+
+  // A scene compiled before is opened from the scene cache: no back end, no
+  // LLVM. The key is taken now, before the back end consumes the scene.
+  const SceneCache cache = SceneCache::fromEnvironment(opt.codegen.moduleCache);
+  std::string key;
+  if (cache.enabled()) {
+    key = cache.keyOf(input, opt.codegen,
+                      fileIdentity("/proc/self/exe") + "|" + fileIdentity(backendModulePath()));
+    // The evaluated scene itself when the pipeline gives it up, else a copy.
+    std::optional<Scene> copy;
+    Scene *scene = input.consumableStaticScene;
+    if (!scene && input.staticScene) scene = &copy.emplace(*input.staticScene);
+    if (const ImgCompiledScene *descriptor = cache.load(key, scene)) {
+      if (timing) std::cerr << "imaginc: jit: scene cache hit (the back end is not loaded)\n";
+      settings.prebuilt = scene;
+      return runCompiledScene(*descriptor, settings);
+    }
+  }
+
   std::string error;
   CompileTimings t;
   auto compiled = backendJitCompile(input, opt.codegen, error, &t);
@@ -205,18 +233,15 @@ int jitRenderNow(const DriverOptions &opt, const CompileInput &input) {
     std::cerr << "imaginc: error: " << error << "\n";
     return 1;
   }
-  if (std::getenv("IMAGINC_TIMING"))
+  if (timing)
     std::cerr << "imaginc: jit: prepare " << t.prepare * 1e3 << " ms, emit " << t.emit * 1e3
               << " ms, optimise " << t.optimize * 1e3 << " ms, codegen " << t.codegen * 1e3
               << " ms" << (t.cacheHit ? " (module cache hit)" : "") << "\n";
-  SceneRunSettings settings = sceneRunSettings(opt.run);
-  if (settings.render.output.empty())
-    settings.render.output = defaultPictureName(opt.scene, settings.frames);
-  settings.render.quiet = settings.render.quiet || !isatty(2);
   settings.prebuilt = compiled->staticScene();
-  // --no-specialize: the generic shaders above and the all-features tracer.
-  settings.render.genericTracer = !opt.codegen.specialize;
-  return runCompiledScene(compiled->descriptor(), settings);
+  int status = runCompiledScene(compiled->descriptor(), settings);
+  // Kept after the picture is written, so the first render does not wait for the linker.
+  if (status == 0 && !key.empty()) cache.store(key, *compiled.get_deleter().api, *compiled);
+  return status;
 }
 
 } // namespace imagin

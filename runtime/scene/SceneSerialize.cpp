@@ -7,6 +7,8 @@
 // and lists as a u32 count followed by the items, enums as one byte.
 #include "runtime/scene/SceneSerialize.h"
 
+#include "runtime/math/Fingerprint.h"
+
 #include <cstring>
 
 namespace imagin {
@@ -51,6 +53,30 @@ public:
   }
   bool count(uint32_t &n) {
     u32(n);
+    return true;
+  }
+  bool ok() const { return true; }
+  bool enter() { return true; }
+  void leave() {}
+};
+
+// Feeds every value to a Fingerprint instead of a string: the same fields,
+// in the same order, as Writer.
+class Digest {
+public:
+  static constexpr bool reading = false;
+  Fingerprint print;
+
+  void u8(uint8_t &v) { print.addU64(v); }
+  void u32(uint32_t &v) { print.addU64(v); }
+  void u64(uint64_t &v) { print.addU64(v); }
+  void i32(int32_t &v) { print.addU64(uint64_t(int64_t(v))); }
+  void f64(double &v) { print.addF64(v); }
+  void flag(bool &v) { print.addU64(v ? 1 : 0); }
+  void str(std::string &s) { print.add(s); }
+  template <class E> void en(E &e, unsigned) { print.addU64(static_cast<uint64_t>(e)); }
+  bool count(uint32_t &n) {
+    print.addU64(n);
     return true;
   }
   bool ok() const { return true; }
@@ -365,6 +391,14 @@ std::string serializeScene(const Scene &scene) {
   // The writer only reads through the reference; io is shared with the reader.
   io(w, const_cast<Scene &>(scene));
   return std::move(w.out);
+}
+
+std::string fingerprintScene(const Scene &scene) {
+  Digest d;
+  uint32_t version = kSceneFormatVersion;
+  d.u32(version);
+  io(d, const_cast<Scene &>(scene));
+  return d.print.hex();
 }
 
 bool deserializeScene(std::string_view data, Scene &scene, std::string &error) {

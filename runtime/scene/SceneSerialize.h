@@ -18,6 +18,10 @@ namespace imagin {
 inline constexpr uint32_t kSceneFormatVersion = 1;
 
 std::string serializeScene(const Scene &scene);
+
+// The fingerprint (runtime/math/Fingerprint.h, 32 hex digits) of exactly
+// what serializeScene writes, without building the bytes.
+std::string fingerprintScene(const Scene &scene);
 bool deserializeScene(std::string_view data, Scene &scene, std::string &error);
 
 } // namespace imagin
