@@ -37,8 +37,11 @@ Compiler options:
   --seed N          seed of rnd/irnd and of sampling (default 0)
   -O0 .. -O3        optimisation level (default -O2)
   --no-specialize   compile against the generic, feature-complete shading path
-  --no-cache        neither use nor keep compiled modules (the module cache:
-                    IMAGINC_CACHE_DIR, default ~/.cache/imaginc; "off" disables)
+  --no-cache        neither use nor keep compiled code: the module cache, and
+                    --jit's scene cache, which renders a scene compiled before
+                    without loading LLVM (IMAGINC_CACHE_DIR, default
+                    ~/.cache/imaginc; "off" disables both,
+                    IMAGINC_SCENE_CACHE=off the scene cache alone)
   --help, --version
 
 Rendering options (--jit, and the compiled executable):

@@ -81,6 +81,18 @@ template <class Walk> void withBoxTest(const WideRay &r, Walk &&walk) {
 bool SphereSet::nearest(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t) const {
   const double a = dot(ray.dir, ray.dir);
   if (!(a > 0)) return false;
+  if (records_.size() <= kDirectTestMax) {
+    bool found = false;
+    for (size_t i = 0; i < records_.size(); ++i) {
+      double th;
+      if (crossing(records_[i], ray, a, tMin, tMax, th)) {
+        tMax = t = th;
+        payload = payload_[i];
+        found = true;
+      }
+    }
+    return found;
+  }
   if (usesAvx2()) {
     uint32_t slot;
     if (!avx2::sphereNearest(bvh8_, records_.data(), ray, a, tMin, tMax, slot, t)) return false;
@@ -111,6 +123,13 @@ bool SphereSet::nearest(const Ray &ray, double tMin, double tMax, uint32_t &payl
 bool SphereSet::any(const Ray &ray, double tMin, double tMax) const {
   const double a = dot(ray.dir, ray.dir);
   if (!(a > 0)) return false;
+  if (records_.size() <= kDirectTestMax) {
+    for (const Record &s : records_) {
+      double th;
+      if (crossing(s, ray, a, tMin, tMax, th)) return true;
+    }
+    return false;
+  }
   if (usesAvx2()) return avx2::sphereAny(bvh8_, records_.data(), ray, a, tMin, tMax);
   if (bvh_.empty()) return false;
   bool found = false;

@@ -57,6 +57,12 @@ public:
            bvh8_.memoryBytes();
   }
 
+  // Up to this many spheres are tested one by one: the tree's setup per ray
+  // (the float slab constants of WideRay) and its walk cost more than four
+  // division-free rejections (13% of bench/scenes/textures.img's profile,
+  // three spheres).
+  static constexpr size_t kDirectTestMax = 4;
+
   // Nearest sphere crossed with tMin < t < tMax: its payload and t.
   bool nearest(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t) const;
   // Whether any sphere is crossed with tMin < t < tMax.

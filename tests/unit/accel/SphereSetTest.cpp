@@ -155,6 +155,17 @@ TEST_P(SphereSetQueries, NearestAndAnyEqualBruteForce) {
   checkAgainstBrute(c, 12, {0, 0, 0}, 20, 12000);
 }
 
+// A few spheres are tested one by one instead of through the tree
+// (SphereSet::kDirectTestMax): the same answers on both sides of the limit,
+// with spheres overlapping so that the nearest one is not the first.
+TEST_P(SphereSetQueries, FewSpheresAreTestedDirectly) {
+  for (int n = 1; n <= int(SphereSet::kDirectTestMax) + 1; ++n) {
+    Cloud c;
+    fill(c, n, 100 + uint64_t(n), {0, 0, 0}, 1.5, 0.4, 1.2);
+    checkAgainstBrute(c, 200 + uint64_t(n), {0, 0, 0}, 1.5, 3000);
+  }
+}
+
 TEST_P(SphereSetQueries, FarFromTheOriginOfCoordinates) {
   // Coordinates of 1e7 with spheres of 0.01 .. 0.5: float boxes are coarse
   // (ulp 1) relative to the spheres, so the float test leans on its margin.
