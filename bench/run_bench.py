@@ -4,8 +4,9 @@
 For every scene of bench/scenes/suite.json and every sample count of a ladder,
 renders with `imaginc --jit` and with the compiled render executable, and
 records for each run: the wall time of the command, the compile time (the
-AOT compile command, and a 1x1-pixel --jit run that measures compiling and
-scene building without rendering), the compiler's own breakdown when imaginc
+AOT compile command, and 1x1-pixel --jit runs that measure compiling and
+scene building without rendering: with --no-cache, and from imaginc's caches
+of compiled code, as every --jit rung starts), the compiler's own breakdown when imaginc
 prints one (an option such as --stats or --time found in `imaginc --help`),
 peak memory (the child's maximum resident set, from wait4), rays per second
 when printed, and the error against a converged reference of the same scene
@@ -458,11 +459,21 @@ class Bench:
 
     # -- compile-time breakdown
 
+    def cached_start(self, scene, tiny, extra, what):
+        """Wall time of a 1x1 --jit run once the caches hold the scene (a
+        first run fills them), or None when a run failed."""
+        for attempt in range(2):
+            r = run_measured(self.jit_cmd(scene, tiny, 1, 1, size=(1, 1), extra=extra), timeout=self.args.timeout)
+            if not self.product(r, "%s %s" % (what, scene["name"])):
+                return None
+        return r.wall
+
     def measure_compile(self, scene):
         """Coarse stages from the driver's own modes (each a whole command):
         --syntax-only (read, parse, check), --eval (and evaluate the script,
         build the scene), a 1x1-pixel --jit run (and compile to native code,
-        build the BVH, render one pixel), and the AOT compile command."""
+        build the BVH, render one pixel) with --no-cache and one from the
+        caches, and the AOT compile command."""
         info = {}
         base = [self.tools.imaginc] + scene["compile_args"]
         clock = scene["render_args"][scene["render_args"].index("--clock"):][:2] \
@@ -475,16 +486,18 @@ class Bench:
             info["eval_s"] = r.wall
             info["eval_rss_mb"] = r.maxrss_kb / 1024.0
         tiny = os.path.join(self.pictures, "%s-1x1.png" % scene["name"])
-        r = run_measured(self.jit_cmd(scene, tiny, 1, 1, size=(1, 1)), timeout=self.args.timeout)
-        if self.product(r, "imaginc --jit (1x1) %s" % scene["name"]):
-            info["jit_startup_s"] = r.wall
+        r = run_measured(self.jit_cmd(scene, tiny, 1, 1, size=(1, 1), extra=["--no-cache"]),
+                         timeout=self.args.timeout)
+        if self.product(r, "imaginc --jit --no-cache (1x1) %s" % scene["name"]):
+            info["jit_compile_s"] = r.wall
             info.update({"stat_" + k: v for k, v in parse_stats(r.stdout + r.stderr).items()})
+        # The rungs below start from imaginc's caches of compiled code, as a
+        # user's second render does: fill them, then time such a start.
+        info["jit_startup_s"] = self.cached_start(scene, tiny, [], "imaginc --jit (1x1)")
         if self.tools.has_no_specialize and not self.args.no_generic:
             tiny = os.path.join(self.pictures, "%s-generic-1x1.png" % scene["name"])
-            r = run_measured(self.jit_cmd(scene, tiny, 1, 1, size=(1, 1), extra=["--no-specialize"]),
-                             timeout=self.args.timeout)
-            if self.product(r, "imaginc --jit --no-specialize (1x1) %s" % scene["name"]):
-                info["generic_startup_s"] = r.wall
+            info["generic_startup_s"] = self.cached_start(scene, tiny, ["--no-specialize"],
+                                                          "imaginc --jit --no-specialize (1x1)")
         if not self.args.no_exe:
             exe = os.path.join(self.args.out, "exe", scene["name"])
             os.makedirs(os.path.dirname(exe), exist_ok=True)
@@ -561,7 +574,7 @@ class Bench:
                 self.add_row(scene=name, mode=mode, spp=spp, width=w, height=h,
                              threads=self.args.threads or os.cpu_count(),
                              wall_s=r.wall, render_s=render_s, render_estimated=estimated,
-                             compile_s=info.get("aot_compile_s") if mode == "exe" else info.get("jit_startup_s"),
+                             compile_s=info.get("aot_compile_s") if mode == "exe" else info.get("jit_compile_s"),
                              parse_s=stat_lookup(stats, "parse"),
                              evaluate_s=stat_lookup(stats, "evaluat"),
                              optimise_s=stat_lookup(stats, "optimi"),
@@ -920,16 +933,19 @@ class Bench:
         add("")
         add("## Compile time")
         add("")
-        add("| scene | --syntax-only s | --eval s | --jit at 1x1 s | AOT compile s | executable at 1x1 s | executable bytes |")
-        add("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
+        add("| scene | --syntax-only s | --eval s | --jit at 1x1, compiling s | --jit at 1x1, cached s | AOT compile s | executable at 1x1 s | executable bytes |")
+        add("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
         for name, i in self.compile_info.items():
-            add("| %s | %s | %s | %s | %s | %s | %s |" % (
-                name, fmt(i.get("syntax_s"), 3), fmt(i.get("eval_s"), 3), fmt(i.get("jit_startup_s"), 3),
-                fmt(i.get("aot_compile_s"), 3), fmt(i.get("exe_startup_s"), 3), i.get("exe_bytes", "")))
+            add("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                name, fmt(i.get("syntax_s"), 3), fmt(i.get("eval_s"), 3), fmt(i.get("jit_compile_s"), 3),
+                fmt(i.get("jit_startup_s"), 3), fmt(i.get("aot_compile_s"), 3), fmt(i.get("exe_startup_s"), 3),
+                i.get("exe_bytes", "")))
         add("")
         add("Each column is a whole command: --syntax-only reads, parses and checks; --eval also "
-            "evaluates the script and builds the scene; --jit at 1x1 also compiles to native code, "
-            "builds the BVH and renders one pixel.")
+            "evaluates the script and builds the scene; --jit at 1x1 also compiles to native code "
+            "(--no-cache: from scratch), builds the BVH and renders one pixel; cached: the same once "
+            "imaginc keeps the compiled scene (its scene cache: no LLVM loaded), which is how every "
+            "--jit rung of the ladders starts, and what their render s* subtracts.")
         if any(r["mode"] == "jit-generic" for r in self.rows):
             add("")
             add("## Specialisation (`--no-specialize`)")
