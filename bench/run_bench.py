@@ -459,6 +459,19 @@ class Bench:
 
     # -- compile-time breakdown
 
+    def timed(self, cmd, **kw):
+        """A measured run of a ladder's rung, repeated --repeat times: the
+        fastest successful one (another tenant of a shared machine only ever
+        slows a run down), or the first failure."""
+        best = None
+        for _ in range(max(1, self.args.repeat)):
+            r = run_measured(cmd, **kw)
+            if not r.ok:
+                return r
+            if best is None or r.wall < best.wall:
+                best = r
+        return best
+
     def cached_start(self, scene, tiny, extra, what):
         """Wall time of a 1x1 --jit run once the caches hold the scene (a
         first run fills them), or None when a run failed."""
@@ -548,7 +561,7 @@ class Bench:
                     extra = ["--no-specialize"] if mode == "jit-generic" else []
                     cmd = self.jit_cmd(scene, out, spp, self.args.seed, extra=extra)
                     startup = info.get("jit_startup_s" if mode == "jit" else "generic_startup_s")
-                r = run_measured(cmd, timeout=self.args.timeout)
+                r = self.timed(cmd, timeout=self.args.timeout)
                 if not self.product(r, "%s %s %d spp" % (mode, name, spp)):
                     continue
                 stats = parse_stats(r.stdout + r.stderr)
@@ -597,7 +610,7 @@ class Bench:
             cmd = [exe, "-o", out] + scene["render_args"] + self.render_common(1, self.args.seed) + sampling
         else:
             cmd = self.jit_cmd(scene, out, 1, self.args.seed, extra=sampling)
-        r = run_measured(cmd, timeout=self.args.timeout)
+        r = self.timed(cmd, timeout=self.args.timeout)
         if not self.product(r, what):
             return None
         m = compare(self.tools, out, ref, self.failures) or {}
@@ -720,8 +733,8 @@ class Bench:
             pov_points = []
             for q in ladder:
                 out = os.path.join(work, "%s-q%d.png" % (scene["name"], q))
-                r = run_measured(self.povray_cmd(scene, os.path.basename(pov), os.path.basename(out),
-                                                 q, size), cwd=work, timeout=self.args.timeout)
+                r = self.timed(self.povray_cmd(scene, os.path.basename(pov), os.path.basename(out),
+                                               q, size), cwd=work, timeout=self.args.timeout)
                 if not r.ok:
                     self.skipped.append("race %s q%d: povray failed: %s" % (scene["name"], q, r.describe()))
                     continue
@@ -736,9 +749,9 @@ class Bench:
             pov_adaptive = []
             for depth in self.args.povray_adaptive_ladder:
                 out = os.path.join(work, "%s-adaptive-r%d.png" % (scene["name"], depth))
-                r = run_measured(self.povray_cmd(scene, os.path.basename(pov), os.path.basename(out),
-                                                 depth, size, adaptive_depth=depth),
-                                 cwd=work, timeout=self.args.timeout)
+                r = self.timed(self.povray_cmd(scene, os.path.basename(pov), os.path.basename(out),
+                                               depth, size, adaptive_depth=depth),
+                               cwd=work, timeout=self.args.timeout)
                 if not r.ok:
                     self.skipped.append("race %s adaptive R%d: povray failed: %s" % (scene["name"], depth, r.describe()))
                     continue
@@ -998,7 +1011,7 @@ class Bench:
                     if k in m else "-" for k in keys)))
             add("")
             add("Times are whole commands (imaginc --jit: compiling included; the executable: rendering only; "
-                "POV-Ray: parsing included), interpolated in log-log between the ladder's rungs "
+                "POV-Ray: parsing included)%s, interpolated in log-log between the ladder's rungs "
                 "(extrapolated along the last two when the ladder stops short). Uniform: imaginc --spp %s, "
                 "POV-Ray +A0.0 +AM1 grids %s. Adaptive, one setting for every scene: imaginc --spp-min %d "
                 "--spp-max %d --error E for E in %s; POV-Ray +AM2 +A%g +J, recursion depth +R in %s. "
@@ -1006,6 +1019,7 @@ class Bench:
                 "(pixel corners shared, a square split in four where its corners differ by more than T, "
                 "down to D levels: the scheme of POV-Ray's +AM2) for D:T in %s. "
                 "Target (issue 7): POV-Ray / imaginc at least 3, at least 10 on textures." % (
+                    ", each the fastest of %d runs" % self.args.repeat if self.args.repeat > 1 else "",
                     ",".join(map(str, self.args.ladder)), ",".join(map(str, self.args.povray_ladder)),
                     ADAPTIVE_SPP_MIN, ADAPTIVE_SPP_MAX, ",".join("%g" % e for e in self.args.adaptive_ladder) or "none",
                     POVRAY_ADAPTIVE_THRESHOLD, ",".join(map(str, self.args.povray_adaptive_ladder)) or "none",
@@ -1175,6 +1189,8 @@ def parse_args(argv=None):
     p.add_argument("--scenes", help="comma-separated scene names (default: the whole suite)")
     p.add_argument("--size", type=parse_size, help="picture size (default 640x480; smoke 32x24)")
     p.add_argument("--ladder", type=parse_ints, help="samples per pixel (default 1,4,16; smoke 1,2)")
+    p.add_argument("--repeat", type=int, default=1,
+                   help="run every rung (both renderers) this many times and keep the fastest (default 1)")
     p.add_argument("--ref-factor", type=int, default=16, help="reference spp = this x the largest rung (>= 16)")
     p.add_argument("--threads", type=int, default=0, help="render threads (default: every core)")
     p.add_argument("--seed", type=int, default=1)
