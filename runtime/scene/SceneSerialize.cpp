@@ -163,12 +163,16 @@ private:
   int depth_ = 0;
 };
 
-// Lists grow item by item while reading: memory follows the data actually read.
+// Reading, a list is allocated whole when its items could fill at most four
+// times the bytes left (a scene of 10^5 objects is not moved twice while it
+// grows); a count beyond that grows item by item, so that damaged data never
+// allocates more than a few times its own size.
 template <class A, class T, class F> void list(A &a, std::vector<T> &v, F &&each) {
   uint32_t n = static_cast<uint32_t>(v.size());
   if (!a.count(n)) return;
   if constexpr (A::reading) {
     v.clear();
+    if (uint64_t(n) * sizeof(T) <= 4 * uint64_t(a.left()) + 4096) v.reserve(n);
     for (uint32_t i = 0; i < n && a.ok(); ++i) {
       v.emplace_back();
       each(v.back());
