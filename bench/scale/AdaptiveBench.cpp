@@ -120,6 +120,19 @@ bool readCache(const std::string &path, Image &img, int w, int h) {
   return bool(in);
 }
 
+// One row per uniform sample count, the baseline of the studies below.
+bool uniformRows(const Scene &scene, const RenderOptions &base, const Image &reference,
+                 std::initializer_list<int> counts, Image &img) {
+  for (int spp : counts) {
+    RenderOptions o = base;
+    o.spp = spp;
+    Run run;
+    if (!renderRun(scene, o, &reference, img, run, 1)) return false;
+    std::printf("uniform --spp %-22d %9.1f %9.3f %9.3f %10.6f\n", spp, run.spp, run.cpu, run.wall, run.rmse);
+  }
+  return true;
+}
+
 // Where the first round's size matters: for each first round (--spp-min) and
 // target E, the mean samples, the time, the RMSE and what the decision rule
 // missed: the pixels that stopped after round 0, their share of the picture's
@@ -129,13 +142,7 @@ bool firstRoundStudy(const Scene &scene, const RenderOptions &base, const Image 
   std::printf("%-36s %9s %9s %9s %10s %9s %9s %9s\n", "run", "spp_mean", "cpu_s", "wall_s", "rmse", "stopped",
               "miss_se", "miss_px");
   Image img;
-  for (int spp : {1, 2, 4, 8, 16}) {
-    RenderOptions o = base;
-    o.spp = spp;
-    Run run;
-    if (!renderRun(scene, o, &reference, img, run, 1)) return false;
-    std::printf("uniform --spp %-22d %9.1f %9.3f %9.3f %10.6f\n", spp, run.spp, run.cpu, run.wall, run.rmse);
-  }
+  if (!uniformRows(scene, base, reference, {1, 2, 4, 8, 16}, img)) return false;
   for (int first : {2, 4, 8}) {
     for (double e : {0.04, 0.02, 0.01, 0.005}) {
       RenderOptions o = base;
@@ -182,13 +189,7 @@ bool firstRoundStudy(const Scene &scene, const RenderOptions &base, const Image 
 bool subdivisionStudy(const Scene &scene, const RenderOptions &base, const Image &reference) {
   std::printf("%-36s %9s %9s %9s %10s\n", "run", "spp_mean", "cpu_s", "wall_s", "rmse");
   Image img;
-  for (int spp : {1, 4, 16}) {
-    RenderOptions o = base;
-    o.spp = spp;
-    Run run;
-    if (!renderRun(scene, o, &reference, img, run, 1)) return false;
-    std::printf("uniform --spp %-22d %9.1f %9.3f %9.3f %10.6f\n", spp, run.spp, run.cpu, run.wall, run.rmse);
-  }
+  if (!uniformRows(scene, base, reference, {1, 4, 16}, img)) return false;
   for (double e : {0.04, 0.02, 0.01}) {
     RenderOptions o = base;
     o.sppMax = 64;

@@ -181,7 +181,6 @@ const ImgCompiledScene *SceneCache::load(const std::string &key, Scene *staticSc
 void SceneCache::store(const std::string &key, const BackendApi &api, const JitCompiledScene &compiled) const {
   if (!enabled() || compiled.objectCode().empty()) return;
   std::error_code ec;
-  fs::create_directories(directory_, ec);
   const std::string pid = std::to_string(::getpid());
   const std::string objectPath = path(key, (".scene.o.tmp." + pid).c_str());
   const std::string linkedPath = path(key, (".scene.so.tmp." + pid).c_str());

@@ -82,6 +82,19 @@ std::string readAll(const std::string &path) {
   return s.str();
 }
 
+// Runs a link command with its output into `log`; on failure `error` names
+// `what`, the command and the linker's output.
+bool runLinker(const std::vector<std::string> &args, const std::string &log, const char *what,
+               std::string &error) {
+  if (run(args, log) == 0) return true;
+  std::string command;
+  for (const auto &a : args) command += (command.empty() ? "" : " ") + a;
+  error = std::string("linking ") + what + " failed (" + command + ")";
+  std::string output = readAll(log);
+  if (!output.empty()) error += ":\n" + output;
+  return false;
+}
+
 } // namespace
 
 std::vector<std::string> findRuntimeLibraries(std::string &error) {
@@ -132,17 +145,7 @@ bool linkExecutable(const std::string &objectPath, const std::string &outputPath
   for (const std::string &sys : split(IMAGIN_SYSTEM_LIBS, '|')) args.push_back(sys);
   for (const char *sys : {"-lpng", "-lz", "-lfreetype", "-lpthread", "-lm"}) args.push_back(sys);
 
-  std::string log = objectPath + ".link.log";
-  int status = run(args, log);
-  if (status != 0) {
-    std::string command;
-    for (const auto &a : args) command += (command.empty() ? "" : " ") + a;
-    error = "linking the executable failed (" + command + ")";
-    std::string output = readAll(log);
-    if (!output.empty()) error += ":\n" + output;
-    return false;
-  }
-  return true;
+  return runLinker(args, objectPath + ".link.log", "the executable", error);
 }
 
 bool linkSharedObject(const std::string &objectPath, const std::string &outputPath, std::string &error) {
@@ -157,15 +160,10 @@ bool linkSharedObject(const std::string &objectPath, const std::string &outputPa
     const char *cxx = std::getenv("IMAGINC_CXX");
     args = {cxx && *cxx ? cxx : "c++", "-shared", "-nostdlib", "-Wl,--strip-debug", objectPath, "-o", outputPath};
   }
-  std::string log = objectPath + ".link.log";
-  int status = run(args, log);
-  std::string output = readAll(log);
-  fs::remove(log, ec);
-  if (status != 0) {
-    error = "linking the shared object failed (" + args[0] + ")" + (output.empty() ? "" : ":\n" + output);
-    return false;
-  }
-  return true;
+  const std::string log = objectPath + ".link.log";
+  bool ok = runLinker(args, log, "the shared object", error);
+  fs::remove(log, ec);   // beside the cache's entries, unlike an executable's temporary directory
+  return ok;
 }
 
 } // namespace imagin::codegen

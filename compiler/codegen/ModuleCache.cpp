@@ -9,14 +9,7 @@
 #include <llvm/Support/raw_ostream.h>
 #include <llvm/TargetParser/Triple.h>
 
-#include <algorithm>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <sys/stat.h>
-#include <unistd.h>
-#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -62,9 +55,8 @@ std::string ModuleCache::keyOf(const llvm::Module &unoptimised, const llvm::Targ
 
 std::unique_ptr<llvm::MemoryBuffer> ModuleCache::load(const std::string &key) const {
   if (!enabled()) return nullptr;
-  std::ifstream in(fs::path(directory_) / (key + ".o"), std::ios::binary);
-  if (!in) return nullptr;
-  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string all;
+  if (!readWholeFile((fs::path(directory_) / (key + ".o")).string(), all)) return nullptr;
   // magic, key, checksum of the object, then the object.
   const size_t magic = sizeof kMagic - 1, header = magic + 64 + 1 + 64 + 1;
   if (all.size() <= header || all.compare(0, magic, kMagic) != 0 ||
@@ -77,29 +69,10 @@ std::unique_ptr<llvm::MemoryBuffer> ModuleCache::load(const std::string &key) co
 
 void ModuleCache::store(const std::string &key, llvm::StringRef object) const {
   if (!enabled()) return;
-  std::error_code ec;
-  fs::path dir(directory_);
-  fs::create_directories(dir, ec);
-  if (ec) return;
-  fs::path final = dir / (key + ".o");
-  fs::path partial = dir / (key + ".tmp." + std::to_string(::getpid()));
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    if (!out) return;
-    out << kMagic << key << "\n" << sha256(object) << "\n";
-    out.write(object.data(), std::streamsize(object.size()));
-    out.close();
-    if (!out) {
-      fs::remove(partial, ec);
-      return;
-    }
-  }
-  fs::rename(partial, final, ec);
-  if (ec) {
-    fs::remove(partial, ec);
-    return;
-  }
-  pruneCache(dir.string(), ".o", kMaxEntries);
+  std::string entry = kMagic + key + "\n" + sha256(object) + "\n";
+  entry.append(object.data(), object.size());
+  if (writeFileAtomically((fs::path(directory_) / (key + ".o")).string(), entry))
+    pruneCache(directory_, ".o", kMaxEntries);
 }
 
 } // namespace imagin::codegen

@@ -24,6 +24,11 @@ struct Image {
 // transfer curve (NOTES.md); NaN gives 0.
 uint16_t quantize(double v, int bits);
 
+// Row y quantised as PNG stores it: RGB, 8 bits or 16 bits big-endian a
+// sample, width * 3 * bits / 8 bytes (the picture writer and the tiles of a
+// split render, whose merge must equal the whole picture).
+void quantizePngRow(const Image &image, int y, int bits, unsigned char *out);
+
 // What a picture shows of a channel value before quantize() rounds it: clamped
 // to [0, 1], not a number as 0. The samplers judge errors and contrasts on it
 // (what is not displayed need not converge).

@@ -17,6 +17,17 @@ uint16_t quantize(double v, int bits) {
   return uint16_t(std::floor(v * levels + 0.5));
 }
 
+void quantizePngRow(const Image &image, int y, int bits, unsigned char *o) {
+  for (int x = 0; x < image.width; ++x) {
+    const Color &c = image.at(x, y);
+    for (int k = 0; k < 3; ++k) {
+      uint16_t q = quantize(c[k], bits);
+      if (bits == 16) *o++ = (unsigned char)(q >> 8);
+      *o++ = (unsigned char)(q & 0xff);
+    }
+  }
+}
+
 static bool isBmpPath(const std::string &path) {
   if (path.size() < 4) return false;
   std::string ext = path.substr(path.size() - 4);

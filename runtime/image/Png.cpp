@@ -1,6 +1,8 @@
 // PNG reading through libpng (writing: PngWrite.cpp).
 #include "runtime/image/Image.h"
 
+#include "runtime/image/FilePtr.h"
+
 #include <png.h>
 
 #include <cerrno>
@@ -10,13 +12,6 @@
 #include <memory>
 
 namespace imagin {
-
-namespace {
-struct FileCloser {
-  void operator()(FILE *f) const { if (f) std::fclose(f); }
-};
-using FilePtr = std::unique_ptr<FILE, FileCloser>;
-}
 
 bool readPng(const std::string &path, Image &image, std::string &error, int *bitsOut) {
   FilePtr f(std::fopen(path.c_str(), "rb"));

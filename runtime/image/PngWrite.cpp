@@ -11,6 +11,8 @@
 // picture, so the file's bytes are the same for every thread count.
 #include "runtime/image/Image.h"
 
+#include "runtime/image/FilePtr.h"
+
 #include <zlib.h>
 
 #include <algorithm>
@@ -49,22 +51,6 @@ void appendChunk(std::vector<unsigned char> &out, const char type[4], const unsi
   if (n) out.insert(out.end(), data, data + n);
   uLong crc = crc32(0L, out.data() + typeAt, uInt(4 + n));
   appendBigEndian32(out, uint32_t(crc));
-}
-
-// Row y as PNG stores it: RGB, 8 bits or 16 bits big-endian a sample.
-void quantizeRow(const Image &image, int y, int bits, unsigned char *o) {
-  for (int x = 0; x < image.width; ++x) {
-    const Color &c = image.at(x, y);
-    for (int k = 0; k < 3; ++k) {
-      uint16_t q = quantize(c[k], bits);
-      if (bits == 16) {
-        *o++ = (unsigned char)(q >> 8);
-        *o++ = (unsigned char)(q & 0xff);
-      } else {
-        *o++ = (unsigned char)q;
-      }
-    }
-  }
 }
 
 inline unsigned char paeth(int a, int b, int c) {
@@ -139,10 +125,10 @@ void encodeStrip(const Image &image, int bits, int y0, int y1, bool last, Deflat
   const int bpp = 3 * (bits / 8);
   std::vector<unsigned char> prev(rowBytes, 0), cur(rowBytes), scratch(rowBytes);
   std::vector<unsigned char> raw((rowBytes + 1) * size_t(y1 - y0));
-  if (y0 > 0) quantizeRow(image, y0 - 1, bits, prev.data());
+  if (y0 > 0) quantizePngRow(image, y0 - 1, bits, prev.data());
   unsigned char *o = raw.data();
   for (int y = y0; y < y1; ++y) {
-    quantizeRow(image, y, bits, cur.data());
+    quantizePngRow(image, y, bits, cur.data());
     int type = chooseFilter(cur.data(), prev.data(), rowBytes, bpp, scratch.data());
     *o++ = (unsigned char)type;
     applyFilter(type, cur.data(), prev.data(), rowBytes, bpp, o);
@@ -177,10 +163,6 @@ void encodeStrip(const Image &image, int bits, int y0, int y1, bool last, Deflat
   strip.deflated.resize(strip.deflated.size() - z.avail_out);
   strip.ok = true;
 }
-
-struct FileCloser {
-  void operator()(FILE *f) const { if (f) std::fclose(f); }
-};
 
 } // namespace
 
@@ -237,7 +219,7 @@ bool writePng(const Image &image, const std::string &path, int requestedBits, st
   appendChunk(out, "IDAT", trailer.data(), trailer.size());
   appendChunk(out, "IEND", nullptr, 0);
 
-  std::unique_ptr<FILE, FileCloser> f(std::fopen(path.c_str(), "wb"));
+  FilePtr f(std::fopen(path.c_str(), "wb"));
   if (!f) {
     error = "cannot write '" + path + "': " + std::strerror(errno);
     return false;

@@ -1,6 +1,8 @@
 // Reading a bitmap file and choosing its decoder by signature (BitmapImage.h).
 #include "runtime/texture/BitmapImage.h"
 
+#include "runtime/image/FilePtr.h"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -14,12 +16,8 @@ namespace {
 // 16-bit RGBA is 512 MiB; uncompressed BMP is smaller still).
 constexpr long long kMaxFileBytes = 1LL << 30;
 
-struct FileCloser {
-  void operator()(std::FILE *f) const { std::fclose(f); }
-};
-
 bool readWholeFile(const std::string &path, std::vector<uint8_t> &bytes, std::string &error) {
-  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
+  FilePtr f(std::fopen(path.c_str(), "rb"));
   if (!f) {
     error = std::strerror(errno);
     return false;

@@ -30,18 +30,9 @@ bool writeTilePng(const Image &tile, const TilePlacement &placement, int bits,
   if (!writer.open(out.path(), tile.width, tile.height, bits,
                    {{kTileKey, formatTilePlacement(placement)}}, error))
     return false;
-  const size_t bytesPerSample = size_t(bits / 8);
-  std::vector<unsigned char> row(size_t(tile.width) * 3 * bytesPerSample);
+  std::vector<unsigned char> row(size_t(tile.width) * 3 * size_t(bits / 8));
   for (int y = 0; y < tile.height; ++y) {
-    unsigned char *o = row.data();
-    for (int x = 0; x < tile.width; ++x) {
-      const Color &c = tile.at(x, y);
-      for (int k = 0; k < 3; ++k) {
-        uint16_t q = quantize(c[k], bits);   // exactly as writePng quantises
-        if (bits == 16) *o++ = (unsigned char)(q >> 8);
-        *o++ = (unsigned char)(q & 0xff);
-      }
-    }
+    quantizePngRow(tile, y, bits, row.data());   // exactly as writePng quantises
     if (!writer.writeRow(row.data(), error)) return false;
   }
   if (!writer.finish(error)) return false;

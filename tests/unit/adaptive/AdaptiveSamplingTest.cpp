@@ -1,5 +1,6 @@
 // The adaptive sampler: its error estimate, its pooled decision, where it
 // spends samples, and that it converges to what uniform sampling converges to.
+#include "TestRender.h"
 #include "TestScenes.h"
 
 #include "runtime/render/AdaptiveSampler.h"
@@ -62,42 +63,24 @@ TEST(AdaptiveDecide, PoolsOverThreeByThreeWindows) {
 
 namespace {
 
-Image render(const Scene &s, RenderOptions o, RenderStats &stats) {
-  o.quiet = true;
-  o.threads = 2;
-  Image img;
-  std::string error;
-  EXPECT_TRUE(renderImage(s, o, img, error, &stats)) << error;
-  return img;
-}
+using adaptive_test::renderScene;
 
 double rmse(const Image &a, const Image &b) {
-  double s = 0;
-  for (size_t i = 0; i < a.pixels.size(); ++i)
-    for (int c = 0; c < 3; ++c) {
-      double d = std::fmin(1, std::fmax(0, a.pixels[i][c])) - std::fmin(1, std::fmax(0, b.pixels[i][c]));
-      s += d * d;
-    }
-  return std::sqrt(s / (3.0 * a.pixels.size()));
+  return std::sqrt(adaptive_test::squaredDisplayedError(a, b) / (3.0 * a.pixels.size()));
 }
 
 } // namespace
 
 TEST(AdaptiveRender, ConstantPicturesStopAfterTheFirstRound) {
-  Scene s;
-  Camera c;
-  c.location = {0, -5, 0};
-  c.lookAt = {0, 0, 0};
-  c.aperture = 2;   // a lens that samples nothing but the sky
-  s.camera = c;
-  s.background.color = {0.2, 0.4, 0.6};
+  Scene s = adaptive_test::flatScene();
+  s.camera->aperture = 2;   // a lens that samples nothing but the sky
   RenderOptions o;
   o.width = 24;
   o.height = 16;
   o.sppMax = 256;
   o.adaptiveError = 0.001;
   RenderStats stats;
-  Image img = render(s, o, stats);
+  Image img = renderScene(s, o, stats);
   EXPECT_EQ(stats.samplesPerPixel, double(kAdaptiveFirstRound));
   for (const Color &p : img.pixels) EXPECT_EQ(p, (Color{0.2, 0.4, 0.6}));
 }
@@ -111,17 +94,16 @@ TEST(AdaptiveRender, SpendsWhereTheErrorIsAndMatchesUniformSampling) {
   o.spp = 512;
   o.seed = 99;
   RenderStats refStats;
-  Image reference = render(scene, o, refStats);
+  Image reference = renderScene(scene, o, refStats);
 
   o.spp = 1;
   o.seed = 0;
   o.sppMax = 128;
-  o.adaptiveError = 0.005;
   RenderStats loose, tight;
   o.adaptiveError = 0.05;
-  Image coarse = render(scene, o, loose);
+  Image coarse = renderScene(scene, o, loose);
   o.adaptiveError = 0.003;
-  Image fine = render(scene, o, tight);
+  Image fine = renderScene(scene, o, tight);
   // A lower target takes more samples and lands nearer the reference.
   EXPECT_GT(tight.samplesPerPixel, loose.samplesPerPixel);
   EXPECT_GE(loose.samplesPerPixel, double(kAdaptiveFirstRound));
@@ -131,7 +113,7 @@ TEST(AdaptiveRender, SpendsWhereTheErrorIsAndMatchesUniformSampling) {
   o.sppMax = 0;
   o.spp = int(std::ceil(tight.samplesPerPixel));
   RenderStats uniformStats;
-  Image uniform = render(scene, o, uniformStats);
+  Image uniform = renderScene(scene, o, uniformStats);
   EXPECT_LE(rmse(fine, reference), rmse(uniform, reference) * 1.05);
 }
 

@@ -89,10 +89,9 @@ TEST(EdgeError, DecidesForItsOwnPixelOnly) {
 namespace {
 
 using adaptive_test::renderScene;
+using adaptive_test::squaredDisplayedError;
 
-double channelError(const Color &a, const Color &b, int c) {
-  return std::clamp(a[c], 0.0, 1.0) - std::clamp(b[c], 0.0, 1.0);
-}
+double channelError(const Color &a, const Color &b, int c) { return displayedValue(a[c]) - displayedValue(b[c]); }
 
 } // namespace
 
@@ -131,20 +130,16 @@ TEST(FirstRoundRender, TwoSamplesFirstStillFindTheEdges) {
   o.sppMin = 2;
   Image fromTwo = renderScene(scene, o, two);
   o.sppMin = 8;
-  Image fromEight = renderScene(scene, o, eight);
+  renderScene(scene, o, eight);   // only its sample count is compared
   EXPECT_LT(two.samplesPerPixel, eight.samplesPerPixel);
 
   // No pixel left after its 2 first samples is far off: an edge that both
   // missed was seen as a contrast with a neighbour.
   int stoppedFarOff = 0, stopped = 0, moved = 0;
-  double se2 = 0, se8 = 0;
   for (size_t p = 0; p < reference.pixels.size(); ++p) {
     double worst = 0;
-    for (int c = 0; c < 3; ++c) {
+    for (int c = 0; c < 3; ++c)
       worst = std::max(worst, std::fabs(channelError(fromTwo.pixels[p], reference.pixels[p], c)));
-      se2 += std::pow(channelError(fromTwo.pixels[p], reference.pixels[p], c), 2);
-      se8 += std::pow(channelError(fromEight.pixels[p], reference.pixels[p], c), 2);
-    }
     if (two.adaptiveSamples[p] == 2) {
       ++stopped;
       stoppedFarOff += worst > 0.1;
@@ -162,10 +157,7 @@ TEST(FirstRoundRender, TwoSamplesFirstStillFindTheEdges) {
   o.spp = int(std::ceil(two.samplesPerPixel));
   RenderStats uniformStats;
   Image uniform = renderScene(scene, o, uniformStats);
-  double seUniform = 0;
-  for (size_t p = 0; p < reference.pixels.size(); ++p)
-    for (int c = 0; c < 3; ++c) seUniform += std::pow(channelError(uniform.pixels[p], reference.pixels[p], c), 2);
-  EXPECT_LT(se2, seUniform);
+  EXPECT_LT(squaredDisplayedError(fromTwo, reference), squaredDisplayedError(uniform, reference));
 }
 
 TEST(FirstRoundRender, SameForEveryThreadCount) {

@@ -19,16 +19,7 @@ using namespace imagin;
 namespace {
 
 using adaptive_test::renderScene;
-
-double squaredError(const Image &a, const Image &b) {
-  double se = 0;
-  for (size_t p = 0; p < a.pixels.size(); ++p)
-    for (int c = 0; c < 3; ++c) {
-      double d = displayedValue(a.pixels[p][c]) - displayedValue(b.pixels[p][c]);
-      se += d * d;
-    }
-  return se;
-}
+using adaptive_test::squaredDisplayedError;
 
 } // namespace
 
@@ -79,7 +70,7 @@ TEST(SubdivisionRender, SplitsAlongEdgesOnlyAndConvergesWithDepth) {
     o.aaDepth = depth;
     RenderStats stats;
     Image img = renderScene(scene, o, stats);
-    const double se = squaredError(img, reference);
+    const double se = squaredDisplayedError(img, reference);
     // Deeper: more samples, closer to the reference.
     EXPECT_GT(stats.samplesPerPixel, previousSamples) << depth;
     EXPECT_LT(se, previous) << depth;
@@ -105,7 +96,7 @@ TEST(SubdivisionRender, SplitsAlongEdgesOnlyAndConvergesWithDepth) {
   o.spp = int(std::ceil(subdivided.samplesPerPixel));
   RenderStats uniformStats;
   Image uniform = renderScene(scene, o, uniformStats);
-  EXPECT_LT(squaredError(img, reference), 0.5 * squaredError(uniform, reference));
+  EXPECT_LT(squaredDisplayedError(img, reference), 0.5 * squaredDisplayedError(uniform, reference));
 }
 
 TEST(SubdivisionRender, SameForEveryThreadCount) {
@@ -126,7 +117,7 @@ TEST(SubdivisionRender, SameForEveryThreadCount) {
   o.seed = 4;
   RenderStats s4;
   Image other = renderScene(scene, o, s4, 2);
-  EXPECT_GT(squaredError(one, other), 0.0);
+  EXPECT_GT(squaredDisplayedError(one, other), 0.0);
 }
 
 TEST(SubdivisionRender, ACropIsThatRegionOfTheWholePicture) {

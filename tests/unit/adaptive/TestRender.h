@@ -1,5 +1,6 @@
 // Rendering a test scene into memory for the sampling tests: quiet, on a
-// given number of threads, failing the test when the renderer refuses.
+// given number of threads, failing the test when the renderer refuses; and
+// comparing pictures.
 #pragma once
 
 #include "runtime/render/RenderImage.h"
@@ -17,6 +18,18 @@ inline Image renderScene(const Scene &s, RenderOptions o, RenderStats &stats, in
   std::string error;
   EXPECT_TRUE(renderImage(s, o, img, error, &stats)) << error;
   return img;
+}
+
+// Sum over pixels and channels of the squared difference between what two
+// pictures of one size display (displayedValue: clamped to [0, 1]).
+inline double squaredDisplayedError(const Image &a, const Image &b) {
+  double se = 0;
+  for (size_t p = 0; p < a.pixels.size(); ++p)
+    for (int c = 0; c < 3; ++c) {
+      double d = displayedValue(a.pixels[p][c]) - displayedValue(b.pixels[p][c]);
+      se += d * d;
+    }
+  return se;
 }
 
 } // namespace imagin::adaptive_test
