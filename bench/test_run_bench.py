@@ -2,7 +2,7 @@
 """Unit tests of run_bench.py's own logic (the CTest test bench_logic):
 reading a compiler breakdown, the time to reach an error, and the race's
 sampling modes (each renderer's uniform and adaptive ladders, imaginc's
-subdivision ladder, the best of them)."""
+subdivision ladder, the best of them), and --repeat keeping the fastest run."""
 import os
 import sys
 import tempfile
@@ -161,6 +161,45 @@ class Subdivision(unittest.TestCase):
         self.assertIn("for D:T in 1:0.1,2:0.3,2:0.2,2:0.1,3:0.1.", text)
         row = dict(zip(header, first))
         self.assertEqual((row["mode"], row["aa_depth"], row["aa_threshold"], row["spp"]), ("exe-subdiv", "3", "0.1", ""))
+
+
+class Repeat(unittest.TestCase):
+    """--repeat N: a rung is the fastest of N runs, or its first failure."""
+
+    def bench(self, repeat):
+        import types
+        return types.SimpleNamespace(args=types.SimpleNamespace(repeat=repeat))
+
+    def test_keeps_the_fastest_run(self):
+        with tempfile.TemporaryDirectory() as d:
+            count = os.path.join(d, "count")
+            # Runs sleep 0.3 s, 0.02 s, 0.2 s in turn: the second is kept.
+            script = ("import os, sys, time\n"
+                      "p = sys.argv[1]\n"
+                      "n = int(open(p).read()) if os.path.exists(p) else 0\n"
+                      "open(p, 'w').write(str(n + 1))\n"
+                      "time.sleep([0.3, 0.02, 0.2][n])\n"
+                      "print('run', n)\n")
+            r = run_bench.Bench.timed(self.bench(3), [sys.executable, "-c", script, count], timeout=30)
+            self.assertTrue(r.ok)
+            self.assertIn("run 1", r.stdout)
+            self.assertLess(r.wall, 0.2)
+            self.assertEqual(open(count).read(), "3")
+
+    def test_once_by_default_and_a_failure_ends_it(self):
+        with tempfile.TemporaryDirectory() as d:
+            count = os.path.join(d, "count")
+            script = ("import os, sys\n"
+                      "p = sys.argv[1]\n"
+                      "n = int(open(p).read()) if os.path.exists(p) else 0\n"
+                      "open(p, 'w').write(str(n + 1))\n"
+                      "sys.exit(3)\n")
+            r = run_bench.Bench.timed(self.bench(5), [sys.executable, "-c", script, count], timeout=30)
+            self.assertFalse(r.ok)
+            self.assertEqual(open(count).read(), "1")
+            os.remove(count)
+            run_bench.Bench.timed(self.bench(1), [sys.executable, "-c", script, count], timeout=30)
+            self.assertEqual(open(count).read(), "1")
 
 
 class ParseStats(unittest.TestCase):
