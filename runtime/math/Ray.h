@@ -14,7 +14,7 @@ struct Ray {
 };
 
 inline double maxAbsComponent(Vec3 v) {
-  return std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z)));
+  return maxNum(std::fabs(v.x), maxNum(std::fabs(v.y), std::fabs(v.z)));
 }
 
 inline bool isFinite(Vec3 v) {

@@ -24,7 +24,7 @@ inline void squareToDisk(Sample2 s, double &dx, double &dy) {
 inline Vec3 squareToSphere(Sample2 s) {
   constexpr double kTwoPi = 6.28318530717958647692;
   double z = 1 - 2 * s.x;
-  double r = std::sqrt(std::fmax(0.0, 1 - z * z));
+  double r = std::sqrt(maxNum(0.0, 1 - z * z));
   double phi = kTwoPi * s.y;
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
@@ -33,7 +33,7 @@ inline Vec3 squareToSphere(Sample2 s) {
 inline Vec3 squareToCone(Sample2 s, double cosMax) {
   constexpr double kTwoPi = 6.28318530717958647692;
   double z = 1 - s.x * (1 - cosMax);
-  double r = std::sqrt(std::fmax(0.0, 1 - z * z));
+  double r = std::sqrt(maxNum(0.0, 1 - z * z));
   double phi = kTwoPi * s.y;
   return {r * std::cos(phi), r * std::sin(phi), z};
 }

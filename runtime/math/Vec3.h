@@ -30,7 +30,12 @@ constexpr Vec3 cross(Vec3 a, Vec3 b) {
 }
 inline double length(Vec3 v) { return std::sqrt(dot(v, v)); }
 inline Vec3 normalize(Vec3 v) { double l = length(v); return l > 0 ? v / l : v; }
-inline double maxComponent(Vec3 v) { return std::fmax(v.x, std::fmax(v.y, v.z)); }
+// IEEE 754 maxNum / minNum, what std::fmax / std::fmin compute (a NaN
+// operand is ignored), without their libm call: GCC inlines those only under
+// -ffinite-math-only, and shading calls them a few times a hit.
+inline double maxNum(double a, double b) { return (a < b || a != a) ? b : a; }
+inline double minNum(double a, double b) { return (b < a || a != a) ? b : a; }
+inline double maxComponent(Vec3 v) { return maxNum(v.x, maxNum(v.y, v.z)); }
 
 using Color = Vec3;   // r, g, b in x, y, z
 

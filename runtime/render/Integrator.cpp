@@ -143,7 +143,9 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
   // (a checker on the floor z = 0) must not see the rounding noise of o + t d.
   Vec3 pObject = leaf.shape->onSurface(leaf.identity ? p : leaf.toObject(ray).at(hit.t), hit.hit);
   if (leaf.identity) p = pObject;
-  SurfacePoint sp = leaf.shape->surface(pObject, hit.hit);
+  // (u, v) are read by the owner's textures and bumps, on this leaf's surface.
+  const bool coords = owner.readsSurfaceCoords;
+  SurfacePoint sp = coords ? leaf.shape->surface(pObject, hit.hit) : leaf.shape->surfaceNormal(pObject, hit.hit);
   Vec3 n = normalize(leaf.identity ? sp.normal : leaf.worldFromObject.normal(sp.normal));
   if (hit.flip) n = -n;
   if (!isFinite(n) || dot(n, n) == 0) n = -ray.dir;
@@ -163,7 +165,7 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
   // local_base: one surface coordinate system for an object with caps (LocalBase.h).
   Vec3 baseDu, baseDv;
   bool baseTangents = false;
-  bool rebased = &owner == &leaf && applyLocalBase(surfaceObject, ih, baseDu, baseDv, baseTangents);
+  bool rebased = coords && &owner == &leaf && applyLocalBase(surfaceObject, ih, baseDu, baseDv, baseTangents);
 
   // Textures and bumps: the compiled shader when the scene has one, else the generic path.
   const ShaderTable *shaders = options_.shaders;
@@ -262,7 +264,7 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
       Color lit = diffuse * nl;
       if (specular) {
         Vec3 r = reflect(-ls.toLight, ns);
-        double spec = powSafe(std::fmax(0.0, dot(r, v)), m.brightness);
+        double spec = powSafe(maxNum(0.0, dot(r, v)), m.brightness);
         lit = lit + m.specular * tint * spec;
       }
       sum += lit * li_;

@@ -20,7 +20,7 @@ double fresnelDielectric(double cosI, double n1, double n2) {
 
 bool refract(Vec3 d, Vec3 n, double eta, Vec3 &out) {
   double cosI = -dot(d, n);
-  double sin2T = eta * eta * std::fmax(0.0, 1 - cosI * cosI);
+  double sin2T = eta * eta * maxNum(0.0, 1 - cosI * cosI);
   if (sin2T >= 1) return false;
   double cosT = std::sqrt(1 - sin2T);
   out = normalize(d * eta + n * (eta * cosI - cosT));

@@ -15,9 +15,20 @@ namespace {
 const Material kDefaultMaterial{};
 } // namespace
 
+namespace {
+bool readsSurfaceCoordinates(const Object &o) {
+  if (!o.bumps.empty()) return true;
+  for (const TextureLayer &l : o.textures)
+    if (l.kind == TextureLayer::Kind::SurfaceChecker || l.kind == TextureLayer::Kind::SurfaceColorMap ||
+        l.kind == TextureLayer::Kind::Bitmap)
+      return true;
+  return false;
+}
+} // namespace
+
 Leaf::Leaf(const Object &o)
     : object(&o), worldFromObject(o.worldFromObject), material(o.hasMaterial ? o.material : kDefaultMaterial),
-      identity(o.worldFromObject.isIdentity()), castsShadows(o.shadows) {}
+      identity(o.worldFromObject.isIdentity()), castsShadows(o.shadows), readsSurfaceCoords(readsSurfaceCoordinates(o)) {}
 
 // The default clipped query: the full list, filtered.
 void GeoNode::spansIn(const Ray &ray, double lo, double hi, SpanStack &out) const {
@@ -540,7 +551,7 @@ Color SceneGeometry::nodeTransmittance(const GeoNode &node, const Ray &ray, doub
     for (const Span &s : spans) {
       const Leaf *l = s.enter.leaf ? s.enter.leaf : s.leave.leaf;
       if (!l || !l->castsShadows) continue;
-      double a = std::fmax(s.enter.t, tMin), b = std::fmin(s.leave.t, tMax);
+      double a = maxNum(s.enter.t, tMin), b = minNum(s.leave.t, tMax);
       double k = l->shading->material.absorptivity;
       if (b > a && k > 0) t *= std::exp(-k * (b - a) * dirLength);
     }

@@ -38,6 +38,10 @@ struct Leaf {
   const Material &material;         // resolved (the default material when none was given)
   bool identity = true;
   bool castsShadows = true;
+  // Whether shading this leaf's surface reads the surface coordinates (u, v)
+  // or the tangents: a surface texture, a bitmap, or any bumps. Without them
+  // a hit skips the trigonometry of (u, v) (Shape::surfaceNormal).
+  bool readsSurfaceCoords = true;
   uint32_t id = 0;                  // render order, ImgHit::object_id
 
   Ray toObject(const Ray &world) const {

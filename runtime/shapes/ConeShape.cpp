@@ -119,6 +119,18 @@ bool ConeShape::inside(Vec3 p) const {
   return q.x * q.x + q.y * q.y < r * r;
 }
 
+SurfacePoint ConeShape::surfaceNormal(Vec3 p, const Hit &hit) const {
+  SurfacePoint s;
+  if (hit.face == kSide) {
+    Vec3 q = frame_.toLocal(p - base_);
+    s.normal = frame_.toWorld({q.x, q.y, -slope_ * radiusAt(std::clamp(q.z, 0.0, h_))});
+  } else {
+    s.normal = hit.face == kBaseCap ? -frame_.z : frame_.z;
+    s.part = 1;
+  }
+  return s;
+}
+
 SurfacePoint ConeShape::surface(Vec3 p, const Hit &hit) const {
   Vec3 q = frame_.toLocal(p - base_);
   SurfacePoint s;

@@ -20,6 +20,7 @@ public:
   void crossings(const Ray &ray, HitList &out) const override;
   bool inside(Vec3 p) const override;
   SurfacePoint surface(Vec3 p, const Hit &hit) const override;
+  SurfacePoint surfaceNormal(Vec3 p, const Hit &hit) const override;
   bool tangents(Vec3 p, const Hit &hit, Vec3 &dPdu, Vec3 &dPdv) const override;
   Vec3 onSurface(Vec3 p, const Hit &hit) const override;   // the end disks' planes
 

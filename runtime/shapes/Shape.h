@@ -74,6 +74,10 @@ public:
   virtual void crossings(const Ray &ray, HitList &out) const;
   virtual bool inside(Vec3 p) const = 0;
   virtual SurfacePoint surface(Vec3 p, const Hit &hit) const = 0;
+  // surface() for a hit whose textures and bumps read no surface coordinates:
+  // the same normal and part, and u, v left 0 by the shapes whose (u, v) cost
+  // trigonometry (the others compute them anyway).
+  virtual SurfacePoint surfaceNormal(Vec3 p, const Hit &hit) const { return surface(p, hit); }
   // The object-space tangents dP/du and dP/dv of the surface coordinates at a
   // crossing (for surface bumps). False where the shape does not provide them.
   virtual bool tangents(Vec3 p, const Hit &hit, Vec3 &dPdu, Vec3 &dPdv) const { return false; }

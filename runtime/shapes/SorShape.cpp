@@ -279,23 +279,32 @@ bool SorShape::inside(Vec3 p) const {
   return q.x * q.x + q.y * q.y < squaredRadiusAt(q.z);
 }
 
-SurfacePoint SorShape::surface(Vec3 p, const Hit &hit) const {
-  Vec3 q = frame_.toLocal(p - base_);
+SurfacePoint SorShape::surfaceNormal(Vec3 p, const Hit &hit) const {
   SurfacePoint sp;
   if (hit.face == kBaseCap || hit.face == kTopCap) {
     sp.normal = hit.face == kBaseCap ? -frame_.z : frame_.z;
-    sp.u = q.x;
-    sp.v = q.y;
     sp.part = 1;
     return sp;
   }
-  size_t j = std::min<size_t>(hit.face - kFirstSide, segments_.size() - 1);
-  const Segment &s = segments_[j];
-  const double w = q.z - s.z0;
+  Vec3 q = frame_.toLocal(p - base_);
+  const Segment &s = segments_[std::min<size_t>(hit.face - kFirstSide, segments_.size() - 1)];
   // The gradient of x^2 + y^2 - P(z), halved: exact direction, no cancellation.
-  Vec3 local{q.x, q.y, -0.5 * evalDP(s.p, w)};
+  Vec3 local{q.x, q.y, -0.5 * evalDP(s.p, q.z - s.z0)};
   if (!(dot(local, local) > 0)) local = {0, 0, q.z < 0.5 * height_ ? -1.0 : 1.0};
   sp.normal = frame_.toWorld(local);
+  return sp;
+}
+
+SurfacePoint SorShape::surface(Vec3 p, const Hit &hit) const {
+  Vec3 q = frame_.toLocal(p - base_);
+  SurfacePoint sp = surfaceNormal(p, hit);
+  if (hit.face == kBaseCap || hit.face == kTopCap) {
+    sp.u = q.x;
+    sp.v = q.y;
+    return sp;
+  }
+  const Segment &s = segments_[std::min<size_t>(hit.face - kFirstSide, segments_.size() - 1)];
+  const double w = q.z - s.z0;
   double phi = std::atan2(q.y, q.x);
   if (phi < 0) phi += 2 * std::numbers::pi;
   sp.u = std::sqrt(std::fmax(0.0, evalP(s.p, w))) * phi;   // along the circumference at this height

@@ -38,6 +38,7 @@ public:
   void crossings(const Ray &ray, HitList &out) const override;
   bool inside(Vec3 p) const override;
   SurfacePoint surface(Vec3 p, const Hit &hit) const override;
+  SurfacePoint surfaceNormal(Vec3 p, const Hit &hit) const override;
   // Sides: with u = r(z) phi and v = z, P(u, v) = (r cos(u / r), r sin(u / r), v),
   // so dP/du is the unit circumferential direction and
   // dP/dv = r' (e_rho - phi e_phi) + z (the exact derivative at constant u,

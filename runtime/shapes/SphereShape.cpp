@@ -60,6 +60,12 @@ bool SphereShape::inside(Vec3 p) const {
   return dot(d, d) < r_ * r_;
 }
 
+SurfacePoint SphereShape::surfaceNormal(Vec3 p, const Hit &) const {
+  SurfacePoint s;
+  s.normal = p - c_;
+  return s;
+}
+
 SurfacePoint SphereShape::surface(Vec3 p, const Hit &hit) const {
   Vec3 d = p - c_;
   SurfacePoint s;

@@ -15,6 +15,7 @@ public:
   int convexInterval(const Ray &ray, Interval &out) const override;
   bool inside(Vec3 p) const override;
   SurfacePoint surface(Vec3 p, const Hit &hit) const override;
+  SurfacePoint surfaceNormal(Vec3 p, const Hit &hit) const override;
   bool tangents(Vec3 p, const Hit &hit, Vec3 &dPdu, Vec3 &dPdv) const override;
 
 private:

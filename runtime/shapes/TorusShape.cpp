@@ -220,13 +220,20 @@ bool TorusShape::inside(Vec3 p) const {
   return dr * dr + q.z * q.z < r_ * r_;
 }
 
-SurfacePoint TorusShape::surface(Vec3 p, const Hit &) const {
+SurfacePoint TorusShape::surfaceNormal(Vec3 p, const Hit &) const {
   Vec3 q = frame_.toLocal(p - center_);
   double rho = std::hypot(q.x, q.y);
   SurfacePoint sp;
   // From the nearest point of the core circle: exact direction, no cancellation.
   Vec3 local = rho > 0 ? Vec3{q.x - R_ * q.x / rho, q.y - R_ * q.y / rho, q.z} : Vec3{0, 0, q.z};
   sp.normal = frame_.toWorld(local);
+  return sp;
+}
+
+SurfacePoint TorusShape::surface(Vec3 p, const Hit &hit) const {
+  SurfacePoint sp = surfaceNormal(p, hit);
+  Vec3 q = frame_.toLocal(p - center_);
+  double rho = std::hypot(q.x, q.y);
   const double twoPi = 2 * std::numbers::pi;
   double phi = std::atan2(q.y, q.x);
   if (phi < 0) phi += twoPi;

@@ -31,6 +31,7 @@ public:
   void intervals(const Ray &ray, IntervalList &out) const override;
   bool inside(Vec3 p) const override;
   SurfacePoint surface(Vec3 p, const Hit &hit) const override;
+  SurfacePoint surfaceNormal(Vec3 p, const Hit &hit) const override;
   // dP/du = (rho / R) e_phi along the core circle, dP/dv unit around the tube
   // (surface bumps; added for the textures issue).
   bool tangents(Vec3 p, const Hit &hit, Vec3 &dPdu, Vec3 &dPdv) const override;
