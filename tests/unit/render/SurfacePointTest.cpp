@@ -9,6 +9,8 @@
 #include "runtime/shapes/ConvexPolyhedronShape.h"
 #include "runtime/shapes/PlanarPatchShape.h"
 #include "runtime/shapes/PlaneShape.h"
+#include "runtime/render/SceneGeometry.h"
+#include "runtime/shapes/ShapeFactory.h"
 
 #include <gtest/gtest.h>
 
@@ -79,7 +81,9 @@ TEST(SurfacePoint, AxisAlignedFacesAreHitExactly) {
     Vec3 cap{2 * u(rng), 2 * u(rng) * 0.7, 1.5};
     Ray r3{o, normalize(cap - o)};
     ASSERT_TRUE(cylinder.intersect(r3, 0, 1e30, h));
-    if (h.part == 1) EXPECT_EQ(cylinder.onSurface(r3.at(h.t), h).z, 1.5);
+    if (h.part == 1) {
+      EXPECT_EQ(cylinder.onSurface(r3.at(h.t), h).z, 1.5);
+    }
   }
 }
 
@@ -140,4 +144,75 @@ TEST(SurfacePoint, CheckerOnCellBoundaryFacesHasNoSpeckles) {
     }
   }
   EXPECT_EQ(speckles, 0);
+}
+
+// Shape::surfaceNormal is what a hit without surface textures or bumps asks
+// for: the same normal and part as surface(), only (u, v) may be left out.
+TEST(SurfacePoint, SurfaceNormalIsSurfaceWithoutCoordinates) {
+  auto object = [](Object::Kind kind, std::vector<Vec3> points, std::vector<double> scalars) {
+    Object o{};
+    o.kind = kind;
+    o.points = std::move(points);
+    o.scalars = std::move(scalars);
+    return o;
+  };
+  std::vector<Object> objects = {
+      object(Object::Kind::Sphere, {{0.2, -0.1, 0.3}}, {1.1}),
+      object(Object::Kind::Cylinder, {{0, 0, -1}, {0.3, 0.2, 1}}, {0.8}),
+      object(Object::Kind::Cone, {{0, 0, -1}, {0, 0.1, 1.2}}, {1.0, 0.4}),
+      object(Object::Kind::Torus, {{0, 0, 0}, {0.2, 0.1, 1}}, {1.0, 0.35}),
+  };
+  Object sor = object(Object::Kind::Sor, {{0, 0, -1}, {0, 0, 1}}, {});
+  sor.profile = {{0, 0.5}, {0.3, 0.9}, {0.7, 0.6}, {1, 0.8}};
+  objects.push_back(sor);
+
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (const Object &o : objects) {
+    std::string why;
+    std::unique_ptr<Shape> shape = makeShape(o, why);
+    ASSERT_TRUE(shape) << why;
+    int hits = 0, caps = 0;
+    for (int i = 0; i < 3000; ++i) {
+      Vec3 from{u(rng) * 4, u(rng) * 4, u(rng) * 4};
+      Vec3 to{u(rng) * 0.9, u(rng) * 0.9, u(rng) * 1.2};
+      Ray ray{from, normalize(to - from)};
+      Hit hit;
+      if (!shape->intersect(ray, 0, 1e9, hit)) continue;
+      ++hits;
+      Vec3 p = shape->onSurface(ray.at(hit.t), hit);
+      SurfacePoint full = shape->surface(p, hit), bare = shape->surfaceNormal(p, hit);
+      EXPECT_EQ(bare.normal, full.normal) << "kind " << int(o.kind) << " ray " << i;
+      EXPECT_EQ(bare.part, full.part) << "kind " << int(o.kind) << " ray " << i;
+      caps += full.part == 1;
+    }
+    EXPECT_GT(hits, 500) << "kind " << int(o.kind);
+    if (o.kind == Object::Kind::Cylinder || o.kind == Object::Kind::Cone || o.kind == Object::Kind::Sor) {
+      EXPECT_GT(caps, 20) << "kind " << int(o.kind) << ": the caps were not reached";
+    }
+  }
+}
+
+// Which leaves pay for (u, v): those whose textures or bumps read them.
+TEST(SurfacePoint, LeavesReadSurfaceCoordinatesOnlyForSurfaceTexturesAndBumps) {
+  Object plain = withColor(sphere({0, 0, 0}, 1), {1, 0, 0});
+  EXPECT_FALSE(Leaf(plain).readsSurfaceCoords);
+  Object checker = sphere({0, 0, 0}, 1);
+  TextureLayer volume{};
+  volume.kind = TextureLayer::Kind::Checker;
+  checker.textures.push_back(volume);
+  EXPECT_FALSE(Leaf(checker).readsSurfaceCoords);
+  for (TextureLayer::Kind kind : {TextureLayer::Kind::SurfaceChecker, TextureLayer::Kind::SurfaceColorMap,
+                                  TextureLayer::Kind::Bitmap}) {
+    Object o = checker;
+    TextureLayer l{};
+    l.kind = kind;
+    o.textures.push_back(l);
+    EXPECT_TRUE(Leaf(o).readsSurfaceCoords) << int(kind);
+  }
+  Object bumpy = sphere({0, 0, 0}, 1);
+  BumpsLayer b{};
+  b.kind = BumpsLayer::Kind::HeightMap;
+  bumpy.bumps.push_back(b);
+  EXPECT_TRUE(Leaf(bumpy).readsSurfaceCoords);
 }
