@@ -18,7 +18,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Color sanitize(Color c) {
+// Called on every ray's result: the finite case inline, the repair apart.
+[[gnu::always_inline]] inline Color sanitize(Color c) {
+  if (isFinite(c)) [[likely]]
+    return c;
   for (int i = 0; i < 3; ++i)
     if (!std::isfinite(c[i])) c[i] = 0;
   return c;
@@ -264,8 +267,14 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
       Color lit = diffuse * nl;
       if (specular) {
         Vec3 r = reflect(-ls.toLight, ns);
-        double spec = powSafe(maxNum(0.0, dot(r, v)), m.brightness);
-        lit = lit + m.specular * tint * spec;
+        double cosR = maxNum(0.0, dot(r, v));
+        // cos^b <= exp(-b (1 - cos)): past b (1 - cos) > 36 the highlight is
+        // below 2^-52 of the light, under the rounding of the sum it would
+        // join, and its pow (a few percent of a render) is not computed.
+        if (!(m.brightness > 0 && m.brightness * (1 - cosR) > 36)) {
+          double spec = powSafe(cosR, m.brightness);
+          lit = lit + m.specular * tint * spec;
+        }
       }
       sum += lit * li_;
     }
