@@ -193,7 +193,22 @@ template <class A> void io(A &a, Affine &m) {
     for (double &x : row) a.f64(x);
 }
 
+// Whether a value is bit for bit its type's default (plain doubles, no padding).
+template <class T> bool isDefault(const T &v) {
+  static const T kDefault{};
+  return std::memcmp(&v, &kDefault, sizeof(T)) == 0;
+}
+
+// Most objects and texture layers have no transform: one byte then, not 24
+// doubles (a field of 10^5 spheres embeds 38 MB less in its executable).
 template <class A> void io(A &a, Transform &t) {
+  bool identity = false;
+  if constexpr (!A::reading) identity = isDefault(t);
+  a.flag(identity);
+  if (identity) {
+    if constexpr (A::reading) t = Transform{};
+    return;
+  }
   io(a, t.forward);
   io(a, t.backward);
 }
@@ -342,8 +357,12 @@ template <class A> void io(A &a, Object &o) {
   a.u8(o.vAlignment);
   list(a, o.children, [&](Object &c) { io(a, c); });
   io(a, o.worldFromObject);
-  io(a, o.material);
   a.flag(o.hasMaterial);
+  // The material only where it is not the default one.
+  bool material = true;
+  if constexpr (!A::reading) material = o.hasMaterial || !isDefault(o.material);
+  a.flag(material);
+  if (material) io(a, o.material);
   list(a, o.textures, [&](TextureLayer &L) { io(a, L); });
   list(a, o.bumps, [&](BumpsLayer &L) { io(a, L); });
   a.en(o.localBase, 2);

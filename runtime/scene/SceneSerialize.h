@@ -15,7 +15,7 @@
 
 namespace imagin {
 
-inline constexpr uint32_t kSceneFormatVersion = 1;
+inline constexpr uint32_t kSceneFormatVersion = 2;
 
 std::string serializeScene(const Scene &scene);
 

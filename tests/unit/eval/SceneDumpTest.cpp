@@ -194,3 +194,46 @@ TEST(SceneSerialize, BuilderSceneSurvives) {
 }
 
 } // namespace
+
+namespace {
+
+// Identity transforms and default materials are stored as one flag; anything
+// else, even a transform that only differs from the identity by the sign of a
+// zero, or a non-default material of an object with hasMaterial false, comes
+// back bit for bit.
+TEST(SceneSerialize, DefaultsAreCompactAndEverythingElseExact) {
+  auto sizeWith = [](int n, bool transformed) {
+    Scene s;
+    for (int i = 0; i < n; ++i) {
+      Object o{};
+      o.kind = Object::Kind::Sphere;
+      o.points = {{double(i), 0, 0}};
+      o.scalars = {0.5};
+      if (transformed) o.worldFromObject = Transform::translate({1, 2, 3});
+      s.objects.push_back(o);
+    }
+    return serializeScene(s).size();
+  };
+  // 100 more spheres: 24 more doubles each (two matrices) when transformed.
+  EXPECT_GE(sizeWith(200, true) - sizeWith(100, true), (sizeWith(200, false) - sizeWith(100, false)) + 100 * 24 * 8);
+
+  Scene s;
+  Object a{};
+  a.kind = Object::Kind::Sphere;
+  a.points = {{0, 0, 0}};
+  a.scalars = {1};
+  a.worldFromObject.forward.m[0][1] = -0.0;   // isIdentity() says yes; the bits differ
+  a.material.brightness = 7;                  // not the default, though hasMaterial is false
+  a.hasMaterial = false;
+  s.objects.push_back(a);
+  Scene back;
+  std::string error;
+  ASSERT_TRUE(deserializeScene(serializeScene(s), back, error)) << error;
+  ASSERT_EQ(back.objects.size(), 1u);
+  EXPECT_TRUE(std::signbit(back.objects[0].worldFromObject.forward.m[0][1]));
+  EXPECT_EQ(back.objects[0].material.brightness, 7);
+  EXPECT_FALSE(back.objects[0].hasMaterial);
+  EXPECT_EQ(serializeScene(back), serializeScene(s));
+}
+
+} // namespace
