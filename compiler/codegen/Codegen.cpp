@@ -3,6 +3,7 @@
 // runs the -O pipeline, and hands it to the JIT or to the object writer.
 #include "compiler/codegen/Codegen.h"
 
+#include "compiler/codegen/DataObject.h"
 #include "compiler/codegen/ExecutableLinker.h"
 #include "compiler/codegen/JitCompiler.h"
 #include "compiler/codegen/JitSession.h"
@@ -281,6 +282,8 @@ bool compileExecutableTimed(const CompileInput &input, const CodegenOptions &opt
   if (!planScene(input, options, Target::Executable, plan, error)) return false;
   auto machine = codegen::createTargetMachine(options, error);
   if (!machine) return false;
+  const unsigned elfMachine = codegen::elfMachineOf(machine->getTargetTriple().str());
+  plan.module.sceneOutsideModule = elfMachine != 0;
   t.prepare = secondsSince(start);
   BuiltModule built;
   const auto cache = codegen::ModuleCache::fromEnvironment(options.moduleCache);
@@ -303,11 +306,19 @@ bool compileExecutableTimed(const CompileInput &input, const CodegenOptions &opt
       return false;
     }
   }
+  std::vector<std::string> objects{object};
+  if (!built.report.embeddedScene.empty()) {
+    objects.push_back((dir.path / "scene-data.o").string());
+    if (!codegen::writeDataObject(objects.back(), codegen::kEmbeddedSceneSymbol, built.report.embeddedScene,
+                                  elfMachine, error))
+      return false;
+    std::string().swap(built.report.embeddedScene);
+  }
   t.codegen = secondsSince(start);
   start = Clock::now();
   // Link beside the target and rename, so a failed link leaves no half file.
   std::string partial = (dir.path / "scene.exe").string();
-  if (!codegen::linkExecutable(object, partial, error)) return false;
+  if (!codegen::linkExecutable(objects, partial, error)) return false;
   std::error_code ec;
   fs::rename(partial, outputPath, ec);
   if (ec) {

@@ -119,12 +119,14 @@ std::vector<std::string> findRuntimeLibraries(std::string &error) {
   return {};
 }
 
-bool linkExecutable(const std::string &objectPath, const std::string &outputPath,
-                    std::string &error) {
+bool linkExecutable(const std::vector<std::string> &objects, const std::string &outputPath, std::string &error) {
   std::vector<std::string> libs = findRuntimeLibraries(error);
   if (libs.empty()) return false;
   const char *cxx = std::getenv("IMAGINC_CXX");
-  std::vector<std::string> args{cxx && *cxx ? cxx : "c++", objectPath, "-o", outputPath};
+  std::vector<std::string> args{cxx && *cxx ? cxx : "c++"};
+  args.insert(args.end(), objects.begin(), objects.end());
+  args.push_back("-o");
+  args.push_back(outputPath);
   // lld links in a fraction of bfd's time when it is installed.
   std::error_code ec;
   if (fs::exists("/usr/lib/llvm-19/bin/ld.lld", ec)) {
@@ -145,7 +147,7 @@ bool linkExecutable(const std::string &objectPath, const std::string &outputPath
   for (const std::string &sys : split(IMAGIN_SYSTEM_LIBS, '|')) args.push_back(sys);
   for (const char *sys : {"-lpng", "-lz", "-lfreetype", "-lpthread", "-lm"}) args.push_back(sys);
 
-  return runLinker(args, objectPath + ".link.log", "the executable", error);
+  return runLinker(args, objects.front() + ".link.log", "the executable", error);
 }
 
 bool linkSharedObject(const std::string &objectPath, const std::string &outputPath, std::string &error) {

@@ -12,8 +12,8 @@ namespace imagin::codegen {
 // The runtime libraries in link order, or empty with a message.
 std::vector<std::string> findRuntimeLibraries(std::string &error);
 
-bool linkExecutable(const std::string &objectPath, const std::string &outputPath,
-                    std::string &error);
+// objects: the module's object first (its directory holds the link log).
+bool linkExecutable(const std::vector<std::string> &objects, const std::string &outputPath, std::string &error);
 
 // Links `objectPath` (position-independent code) into a shared object that
 // binds its undefined symbols when it is opened (the --jit scene cache).

@@ -186,7 +186,13 @@ std::unique_ptr<llvm::Module> emitModule(llvm::LLVMContext &context, const ir::M
     if (!serializeSceneForEmbedding(*plan.scene, bytes, error)) return nullptr;
     sceneSize = bytes.size();
     report.embeddedSceneBytes = sceneSize;
-    sceneData = d.bytes(bytes);
+    if (plan.sceneOutsideModule) {
+      sceneData = new llvm::GlobalVariable(*module, llvm::Type::getInt8Ty(context), true,
+                                           llvm::GlobalValue::ExternalLinkage, nullptr, kEmbeddedSceneSymbol);
+      report.embeddedScene = std::move(bytes);
+    } else {
+      sceneData = d.bytes(bytes);
+    }
   }
   std::vector<std::string> globalNames;
   for (const ir::Global &g : ir.globals) globalNames.push_back(g.name);

@@ -22,7 +22,11 @@ namespace imagin::codegen {
 struct ModulePlan {
   bool emitScript = true;            // the script runs when the program runs
   Scene *scene = nullptr;            // the static scene (shader references rewritten)
-  bool embedScene = false;           // serialize *scene into the module (render executables)
+  bool embedScene = false;           // serialize *scene for the program (render executables)
+  // Where the serialised scene goes: false, into the module as a constant;
+  // true, out of it, into ModuleReport::embeddedScene, for a data object
+  // (DataObject.h) defining kEmbeddedSceneSymbol, which the module references.
+  bool sceneOutsideModule = false;
   bool sceneDependsOnSeed = false;   // *scene used rnd: valid only for staticSeed
   uint64_t staticSeed = 0;
   bool specialize = true;
@@ -34,8 +38,11 @@ struct ModulePlan {
 struct ModuleReport {
   ShaderStats shaders;
   size_t embeddedSceneBytes = 0;
+  std::string embeddedScene;         // the bytes, when ModulePlan::sceneOutsideModule
   std::string tracerSymbol;          // the tracer variant the descriptor names
 };
+
+inline constexpr const char *kEmbeddedSceneSymbol = "img_embedded_scene";
 
 std::unique_ptr<llvm::Module> emitModule(llvm::LLVMContext &context, const ir::Module &ir,
                                          const ModulePlan &plan, const llvm::DataLayout &layout,

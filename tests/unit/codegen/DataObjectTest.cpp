@@ -1,0 +1,79 @@
+// The hand-written ELF object of a render executable's scene bytes
+// (compiler/codegen/DataObject.h): linked by the system compiler driver into a
+// program, its symbol must name exactly the bytes written, 16-byte aligned,
+// whatever they hold (zeros, every byte value, a size not a multiple of 8).
+#include "compiler/codegen/DataObject.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int shell(const std::string &command, std::string &out) {
+  out.clear();
+  FILE *p = popen(command.c_str(), "r");
+  if (!p) return -1;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  int status = pclose(p);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(DataObject, MachinesOfTriples) {
+  EXPECT_EQ(imagin::codegen::elfMachineOf("x86_64-pc-linux-gnu"), 62u);
+  EXPECT_EQ(imagin::codegen::elfMachineOf("aarch64-unknown-linux-gnu"), 183u);
+  EXPECT_EQ(imagin::codegen::elfMachineOf("riscv64-unknown-linux-gnu"), 0u);
+}
+
+TEST(DataObject, LinkedProgramSeesTheBytes) {
+  const unsigned machine = imagin::codegen::elfMachineOf(
+#if defined(__x86_64__)
+      "x86_64-"
+#elif defined(__aarch64__)
+      "aarch64-"
+#else
+      "unknown-"
+#endif
+  );
+  if (machine == 0) GTEST_SKIP() << "no ELF machine for this host";
+  fs::path dir = fs::temp_directory_path() / ("imagin-data-object-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  std::string bytes;
+  for (int i = 0; i < 100003; ++i) bytes.push_back(char((i * 7 + i / 256) & 0xff));
+  bytes[5] = '\0';
+  std::string error;
+  ASSERT_TRUE(imagin::codegen::writeDataObject((dir / "data.o").string(), "test_blob", bytes, machine, error))
+      << error;
+  uint64_t sum = 0;
+  for (unsigned char c : bytes) sum = sum * 31 + c;
+  {
+    std::ofstream main(dir / "main.cpp");
+    main << "#include <cstdio>\n#include <cstdint>\n"
+            "extern \"C\" const unsigned char test_blob[];\n"
+            "int main() {\n"
+            "  uint64_t sum = 0;\n"
+            "  for (int i = 0; i < "
+         << bytes.size()
+         << "; ++i) sum = sum * 31 + test_blob[i];\n"
+            "  std::printf(\"%llu %d\\n\", (unsigned long long)sum, int(reinterpret_cast<uintptr_t>(test_blob) % 16));\n"
+            "}\n";
+  }
+  std::string out;
+  ASSERT_EQ(shell("c++ -o " + (dir / "prog").string() + " " + (dir / "main.cpp").string() + " " +
+                      (dir / "data.o").string() + " 2>&1",
+                  out),
+            0)
+      << out;
+  ASSERT_EQ(shell((dir / "prog").string(), out), 0);
+  EXPECT_EQ(out, std::to_string(sum) + " 0\n");
+  fs::remove_all(dir);
+}
+
+} // namespace
