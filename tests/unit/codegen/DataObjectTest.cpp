@@ -2,6 +2,8 @@
 // (compiler/codegen/DataObject.h): linked by the system compiler driver into a
 // program, its symbol must name exactly the bytes written, 16-byte aligned,
 // whatever they hold (zeros, every byte value, a size not a multiple of 8).
+#include "Shell.h"
+
 #include "compiler/codegen/DataObject.h"
 
 #include <gtest/gtest.h>
@@ -15,16 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int shell(const std::string &command, std::string &out) {
-  out.clear();
-  FILE *p = popen(command.c_str(), "r");
-  if (!p) return -1;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  int status = pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using imagin::test::shell;
 
 TEST(DataObject, MachinesOfTriples) {
   EXPECT_EQ(imagin::codegen::elfMachineOf("x86_64-pc-linux-gnu"), 62u);

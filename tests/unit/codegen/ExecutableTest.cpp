@@ -3,6 +3,8 @@
 // run time, hold a static scene as data (its prints happened at compile
 // time), run the script per frame when clock is read, and give the pixels
 // the JIT gives.
+#include "Shell.h"
+
 #include "compiler/codegen/Codegen.h"
 #include "compiler/frontend/Frontend.h"
 #include "compiler/lower/Lower.h"
@@ -59,18 +61,6 @@ CompileInput inputOf(const Compiled &c) {
   in.staticScene = c.clockDependent ? nullptr : &c.scene;
   in.sceneName = "scene.img";
   return in;
-}
-
-// Runs a shell command; returns its exit status, stdout in `out`.
-int shell(const std::string &command, std::string &out) {
-  out.clear();
-  FILE *p = popen(command.c_str(), "r");
-  if (!p) return -1;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  int status = pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 std::string readFile(const fs::path &p) {
