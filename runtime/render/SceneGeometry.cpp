@@ -13,9 +13,7 @@ namespace imagin {
 
 namespace {
 const Material kDefaultMaterial{};
-} // namespace
 
-namespace {
 bool readsSurfaceCoordinates(const Object &o) {
   if (!o.bumps.empty()) return true;
   for (const TextureLayer &l : o.textures)
