@@ -170,17 +170,21 @@ class Repeat(unittest.TestCase):
         import types
         return types.SimpleNamespace(args=types.SimpleNamespace(repeat=repeat))
 
+    def counting(self, count, then):
+        """A command that adds one to the run count kept in file `count`,
+        then runs the lines `then` (where n is the count before this run)."""
+        script = ("import os, sys, time\n"
+                  "p = sys.argv[1]\n"
+                  "n = int(open(p).read()) if os.path.exists(p) else 0\n"
+                  "open(p, 'w').write(str(n + 1))\n") + then
+        return [sys.executable, "-c", script, count]
+
     def test_keeps_the_fastest_run(self):
         with tempfile.TemporaryDirectory() as d:
             count = os.path.join(d, "count")
             # Runs sleep 0.3 s, 0.02 s, 0.2 s in turn: the second is kept.
-            script = ("import os, sys, time\n"
-                      "p = sys.argv[1]\n"
-                      "n = int(open(p).read()) if os.path.exists(p) else 0\n"
-                      "open(p, 'w').write(str(n + 1))\n"
-                      "time.sleep([0.3, 0.02, 0.2][n])\n"
-                      "print('run', n)\n")
-            r = run_bench.Bench.timed(self.bench(3), [sys.executable, "-c", script, count], timeout=30)
+            cmd = self.counting(count, "time.sleep([0.3, 0.02, 0.2][n])\nprint('run', n)\n")
+            r = run_bench.Bench.timed(self.bench(3), cmd, timeout=30)
             self.assertTrue(r.ok)
             self.assertIn("run 1", r.stdout)
             self.assertLess(r.wall, 0.2)
@@ -189,16 +193,12 @@ class Repeat(unittest.TestCase):
     def test_once_by_default_and_a_failure_ends_it(self):
         with tempfile.TemporaryDirectory() as d:
             count = os.path.join(d, "count")
-            script = ("import os, sys\n"
-                      "p = sys.argv[1]\n"
-                      "n = int(open(p).read()) if os.path.exists(p) else 0\n"
-                      "open(p, 'w').write(str(n + 1))\n"
-                      "sys.exit(3)\n")
-            r = run_bench.Bench.timed(self.bench(5), [sys.executable, "-c", script, count], timeout=30)
+            cmd = self.counting(count, "sys.exit(3)\n")
+            r = run_bench.Bench.timed(self.bench(5), cmd, timeout=30)
             self.assertFalse(r.ok)
             self.assertEqual(open(count).read(), "1")
             os.remove(count)
-            run_bench.Bench.timed(self.bench(1), [sys.executable, "-c", script, count], timeout=30)
+            run_bench.Bench.timed(self.bench(1), cmd, timeout=30)
             self.assertEqual(open(count).read(), "1")
 
 

@@ -5,7 +5,6 @@
 
 #include <cstdint>
 #include <fstream>
-#include <vector>
 
 namespace imagin::codegen {
 
@@ -59,24 +58,23 @@ unsigned elfMachineOf(std::string_view triple) {
 bool writeDataObject(const std::string &path, std::string_view symbol, std::string_view bytes, unsigned machine,
                      std::string &error) {
   std::string shstr(1, '\0'), str(1, '\0');
-  const std::string dataName = ".rodata." + std::string(symbol);
-  Section sections[6];
-  sections[1].name = addString(shstr, dataName);
-  sections[2].name = addString(shstr, ".symtab");
-  sections[3].name = addString(shstr, ".strtab");
-  sections[4].name = addString(shstr, ".note.GNU-stack");   // no executable stack wanted
-  sections[5].name = addString(shstr, ".shstrtab");
+  const uint32_t dataName = addString(shstr, ".rodata." + std::string(symbol));
+  const uint32_t symtabName = addString(shstr, ".symtab");
+  const uint32_t strtabName = addString(shstr, ".strtab");
+  const uint32_t stackName = addString(shstr, ".note.GNU-stack");   // no executable stack wanted
+  const uint32_t shstrtabName = addString(shstr, ".shstrtab");
   const uint32_t symbolName = addString(str, symbol);
+  Section sections[6];   // [0]: the null section
 
   // Layout: the 64-byte header, the data (at 64: 16-byte aligned), then the
   // tail (symbols, string tables, section headers) built with its offsets.
   const uint64_t dataOffset = 64;
-  sections[1] = {sections[1].name, kShtProgbits, kShfAlloc, dataOffset, bytes.size(), 0, 0, 16, 0};
+  sections[1] = {dataName, kShtProgbits, kShfAlloc, dataOffset, bytes.size(), 0, 0, 16, 0};
   const uint64_t tailOffset = (dataOffset + bytes.size() + 7) / 8 * 8;
   Bytes tail;
   auto offset = [&] { return tailOffset + tail.out.size(); };
   // Symbols: the null symbol, then the global one (first non-local: 1).
-  sections[2] = {sections[2].name, kShtSymtab, 0, offset(), 48, 3, 1, 8, 24};
+  sections[2] = {symtabName, kShtSymtab, 0, offset(), 48, 3, 1, 8, 24};
   tail.out.append(24, '\0');
   tail.u32(symbolName);
   tail.u8(0x11);   // STB_GLOBAL << 4 | STT_OBJECT
@@ -84,10 +82,10 @@ bool writeDataObject(const std::string &path, std::string_view symbol, std::stri
   tail.u16(1);     // in the data section
   tail.u64(0);
   tail.u64(bytes.size());
-  sections[3] = {sections[3].name, kShtStrtab, 0, offset(), str.size(), 0, 0, 1, 0};
+  sections[3] = {strtabName, kShtStrtab, 0, offset(), str.size(), 0, 0, 1, 0};
   tail.out.append(str);
-  sections[4] = {sections[4].name, kShtProgbits, 0, offset(), 0, 0, 0, 1, 0};
-  sections[5] = {sections[5].name, kShtStrtab, 0, offset(), shstr.size(), 0, 0, 1, 0};
+  sections[4] = {stackName, kShtProgbits, 0, offset(), 0, 0, 0, 1, 0};
+  sections[5] = {shstrtabName, kShtStrtab, 0, offset(), shstr.size(), 0, 0, 1, 0};
   tail.out.append(shstr);
   tail.padTo(8);
   const uint64_t sectionHeaders = offset();
