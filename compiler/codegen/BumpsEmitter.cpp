@@ -127,7 +127,7 @@ bool emitLayer(ShaderCode &c, const BumpsLayer &layer, llvm::Value *sum, const U
     V3 gradQ = c.scale(gq, slope);
     // Gradients are covectors: q = backward(p) gives grad_p = backward^T grad_q.
     V3 g = surface ? surfaceGradientToObject(c, gradQ, layer.transform, c.hitDu(), c.hitDv())
-                   : c.transposedVector(layer.transform.backward, gradQ);
+                   : c.transposedVector(layer.transform->backward, gradQ);
     c.store3(c.select(c.finite3(g), c.add(before, g), before), sum);
   }
   if (next) {

@@ -89,7 +89,7 @@ public:
     u(static_cast<uint64_t>(l.map.interpolation));
     function(l.function);
     noise(l.noise);
-    affine(l.transform.backward);
+    affine(l.transform->backward);
     s(l.file);
     d(l.resolution);
     u(l.mosaic);
@@ -106,7 +106,7 @@ public:
     u(static_cast<uint64_t>(l.map.interpolation));
     function(l.function);
     noise(l.noise);
-    affine(l.transform.backward);
+    affine(l.transform->backward);
     s(l.file);
     d(l.amplitude);
     d(l.resolution);
@@ -295,8 +295,8 @@ void ShaderBuilder::specializeBumps(Object &object) {
   if (!bumpsStackIsCompilable(object.bumps)) return;
   KeyWriter key;
   for (const BumpsLayer &l : object.bumps) key.layer(l);
-  key.affine(object.worldFromObject.forward);
-  key.affine(object.worldFromObject.backward);
+  key.affine(object.worldFromObject->forward);
+  key.affine(object.worldFromObject->backward);
   std::string k = key.take();
   auto it = bumpsStacks_.find(k);
   if (it == bumpsStacks_.end()) {

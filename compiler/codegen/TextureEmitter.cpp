@@ -65,12 +65,12 @@ bool TextureBuilder::layerColor(const TextureLayer &layer, LayerColor &out) {
   switch (layer.kind) {
   case TextureLayer::Kind::Solid: out.color = constant(layer.color1); return true;
   case TextureLayer::Kind::Checker: {
-    V3 q = c_.point(layer.transform.backward, c_.hitObject());
+    V3 q = c_.point(layer.transform->backward, c_.hitObject());
     out.color = c_.select(evenCell(q.x, q.y, q.z, layer.width), constant(layer.color1), constant(layer.color2));
     return true;
   }
   case TextureLayer::Kind::SurfaceChecker: {
-    V3 q = c_.point(layer.transform.backward, c_.hitSurface());
+    V3 q = c_.point(layer.transform->backward, c_.hitSurface());
     out.color = c_.select(evenCell(q.x, q.y, c_.num(0), layer.width), constant(layer.color1),
                           constant(layer.color2));
     return true;

@@ -199,7 +199,7 @@ double bumpsLayerElevation(const BumpsLayer &layer, const ImgHit &hit, const Sur
   // Gradients are covectors: q = backward(p) gives grad_p = backward^T grad_q.
   Vec3 gradQ = gq * slope;
   Vec3 g = surface ? surfaceGradientToObject(gradQ, layer.transform, tangents)
-                   : layer.transform.backward.transposedVector(gradQ);
+                   : layer.transform->backward.transposedVector(gradQ);
   if (finite3(g)) *gradientObject += g;
   return elevation;
 }

@@ -11,8 +11,8 @@ namespace imagin {
 bool CompactSphereNode::eligible(const Object &o) {
   if (o.kind != Object::Kind::Sphere || o.points.empty() || o.scalars.empty()) return false;
   if (!isFinite(o.points[0]) || !std::isfinite(o.scalars[0]) || !(o.scalars[0] > 0)) return false;
-  if (!o.worldFromObject.isIdentity() || !o.shadows) return false;
-  return !o.hasMaterial || !(maxComponent(o.material.transparency) > 0);
+  if (!o.worldFromObject->isIdentity() || !o.shadows) return false;
+  return !o.hasMaterial || !(maxComponent(o.material->transparency) > 0);
 }
 
 void CompactSphereNode::add(const Leaf &leaf) {

@@ -25,8 +25,8 @@ bool readsSurfaceCoordinates(const Object &o) {
 } // namespace
 
 Leaf::Leaf(const Object &o)
-    : object(&o), worldFromObject(o.worldFromObject), material(o.hasMaterial ? o.material : kDefaultMaterial),
-      identity(o.worldFromObject.isIdentity()), castsShadows(o.shadows), readsSurfaceCoords(readsSurfaceCoordinates(o)) {}
+    : object(&o), worldFromObject(o.worldFromObject), material(o.hasMaterial ? o.material.get() : kDefaultMaterial),
+      identity(o.worldFromObject->isIdentity()), castsShadows(o.shadows), readsSurfaceCoords(readsSurfaceCoordinates(o)) {}
 
 // The default clipped query: the full list, filtered.
 void GeoNode::spansIn(const Ray &ray, double lo, double hi, SpanStack &out) const {
@@ -375,7 +375,7 @@ GeoNode *SceneGeometry::buildNode(const Object &o, const Warn &warn) {
     report(why + "; the object is skipped");
     return nullptr;
   }
-  double det = determinant(o.worldFromObject.forward);
+  double det = determinant(o.worldFromObject->forward);
   if (!(std::fabs(det) > 0) || !std::isfinite(det)) {
     report("the object's transformation is singular; the object is skipped");
     return nullptr;

@@ -25,8 +25,8 @@ void visit(const Object &o, Scene::Features &f) {
   default: break;
   }
   if (o.hasMaterial) {
-    if (nonZero(o.material.transparency)) f.transparency = true;
-    if (nonZero(o.material.reflection)) f.reflection = true;
+    if (nonZero(o.material->transparency)) f.transparency = true;
+    if (nonZero(o.material->reflection)) f.reflection = true;
   }
   if (!o.textures.empty()) f.textures = true;
   if (!o.bumps.empty()) f.bumps = true;

@@ -10,6 +10,7 @@
 
 #include "runtime/math/Transform.h"
 #include "runtime/math/Vec3.h"
+#include "runtime/scene/SharedValue.h"
 
 #include <cstdint>
 #include <memory>
@@ -128,7 +129,7 @@ struct TextureLayer {
   ColorMap map;
   TextureFunction function;
   std::optional<Noise> noise;
-  Transform transform;                   // textureFromObject is transform.backward
+  SharedValue<Transform> transform;      // textureFromObject is transform->backward
   std::string file;                      // bitmap, resolved path
   double resolution = 100;               // pixels per unit
   bool mosaic = false;
@@ -145,7 +146,7 @@ struct BumpsLayer {
   HeightMap map;
   TextureFunction function;
   std::optional<Noise> noise;
-  Transform transform;
+  SharedValue<Transform> transform;
   std::string file;
   double amplitude = 0;
   double resolution = 100;
@@ -197,8 +198,10 @@ struct Object {
   std::vector<Object> children;          // composite items; CSG: exactly two
 
   // Resolved modifiers.
-  Transform worldFromObject;             // composed with every enclosing transform
-  Material material;
+  // Out of line (SharedValue.h): most objects of a large scene carry the
+  // identity and share one material.
+  SharedValue<Transform> worldFromObject;   // composed with every enclosing transform
+  SharedValue<Material> material;
   bool hasMaterial = false;              // false: the default material
   std::vector<TextureLayer> textures;    // empty: white
   std::vector<BumpsLayer> bumps;

@@ -181,7 +181,7 @@ void SceneConverter::textureLayers(const Node &n, std::vector<TextureLayer> &out
     }
     TextureLayer L{};
     L.loc.locId = n.loc;
-    L.transform = transformsOf(n);
+    L.transform = transforms_(transformsOf(n));
     switch (n.kind) {
     case NodeKind::TextureSolid:
       L.kind = TextureLayer::Kind::Solid;
@@ -256,7 +256,7 @@ void SceneConverter::bumpsLayers(const Node &n, std::vector<BumpsLayer> &out) {
     }
     BumpsLayer L{};
     L.loc.locId = n.loc;
-    L.transform = transformsOf(n);
+    L.transform = transforms_(transformsOf(n));
     switch (n.kind) {
     case NodeKind::BumpsHeightMap:
     case NodeKind::BumpsSurfaceHeightMap: {

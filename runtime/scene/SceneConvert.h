@@ -77,7 +77,7 @@ private:
   // What a composite or CSG object passes down to its children.
   struct Inherited {
     Transform world;                                    // the parent's worldFromObject
-    const Material *material = nullptr;                 // null: none set above
+    const SharedValue<Material> *material = nullptr;    // null: none set above
     const std::vector<TextureLayer> *textures = nullptr;   // in the parent's object space
     const std::vector<BumpsLayer> *bumps = nullptr;
     std::optional<LocalBase> localBase;
@@ -134,6 +134,9 @@ private:
   bool depthReported_ = false, layersReported_ = false, objectsReported_ = false;
   size_t objectCount_ = 0;
   size_t objectLimit_ = kDefaultObjectLimit;
+  // One stored copy of a material or transform that object after object repeats.
+  SharedValueInterner<Material> materials_;
+  SharedValueInterner<Transform> transforms_;
 };
 
 } // namespace imagin

@@ -138,11 +138,11 @@ void SceneConverter::modifiers(const Node &n, Built &b, bool isInstance) {
   Object &o = b.obj;
   // Own transforms in the order written; an instance's come after the
   // declared object's own.
-  o.worldFromObject = o.worldFromObject.then(transformsOf(n));
+  o.worldFromObject = transforms_(o.worldFromObject->then(transformsOf(n)));
   const Node *mat = nullptr;
   for (const Node *c : n.childrenOf(Field::MaterialField)) mat = c;   // the last one wins
   if (mat) {
-    o.material = material(*mat);
+    o.material = materials_(material(*mat));
     o.hasMaterial = true;
   }
   std::vector<const Node *> tex = n.childrenOf(Field::TextureField);
@@ -422,7 +422,7 @@ std::optional<SceneConverter::Built> SceneConverter::geometry(const Node &n) {
 
 void SceneConverter::finalize(Object &o, Flags &f, const Inherited &parent) {
   Transform own = o.worldFromObject;
-  o.worldFromObject = own.then(parent.world);
+  o.worldFromObject = transforms_(own.then(parent.world));
   if (!o.hasMaterial && parent.material) {
     o.material = *parent.material;
     o.hasMaterial = true;
@@ -431,11 +431,11 @@ void SceneConverter::finalize(Object &o, Flags &f, const Inherited &parent) {
   // transform so they keep mapping the parent's space.
   if (!f.hasTextures && parent.textures) {
     o.textures = *parent.textures;
-    for (TextureLayer &L : o.textures) L.transform = L.transform.then(own.inverted());
+    for (TextureLayer &L : o.textures) L.transform = transforms_(L.transform->then(own.inverted()));
   }
   if (!f.hasBumps && parent.bumps) {
     o.bumps = *parent.bumps;
-    for (BumpsLayer &L : o.bumps) L.transform = L.transform.then(own.inverted());
+    for (BumpsLayer &L : o.bumps) L.transform = transforms_(L.transform->then(own.inverted()));
   }
   if (!f.hasLocalBase && parent.localBase) o.localBase = *parent.localBase;
   if (!f.hasShadows && parent.shadows) o.shadows = *parent.shadows;

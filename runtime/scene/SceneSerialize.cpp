@@ -97,6 +97,9 @@ public:
   bool ok() const { return error.empty(); }
   size_t left() const { return in_.size() - pos_; }
 
+  SharedValue<Transform> interned(const Transform &t) { return transforms_(t); }
+  SharedValue<Material> interned(const Material &m) { return materials_(m); }
+
   void u8(uint8_t &v) {
     v = 0;
     if (left() < 1) return fail("unexpected end of data");
@@ -160,6 +163,8 @@ public:
 private:
   std::string_view in_;
   size_t pos_ = 0;
+  SharedValueInterner<Transform> transforms_;
+  SharedValueInterner<Material> materials_;
   int depth_ = 0;
 };
 
@@ -298,6 +303,14 @@ template <class A> void io(A &a, Material &m) {
   a.f64(m.metallicityAngular);
 }
 
+// An out-of-line value (SharedValue.h): written as the value itself; read
+// values that repeat are stored once.
+template <class A, class T> void io(A &a, SharedValue<T> &v) {
+  T value = v.get();
+  io(a, value);
+  if constexpr (A::reading) v = a.interned(value);
+}
+
 template <class A> void io(A &a, TextureLayer &L) {
   a.en(L.kind, 6);
   a.en(L.op, 4);
@@ -360,7 +373,7 @@ template <class A> void io(A &a, Object &o) {
   a.flag(o.hasMaterial);
   // The material only where it is not the default one.
   bool material = true;
-  if constexpr (!A::reading) material = o.hasMaterial || !isDefault(o.material);
+  if constexpr (!A::reading) material = o.hasMaterial || !o.material.holdsDefault();
   a.flag(material);
   if (material) io(a, o.material);
   list(a, o.textures, [&](TextureLayer &L) { io(a, L); });

@@ -83,7 +83,7 @@ LayerColor textureLayerColor(const TextureLayer &layer, const ImgHit &hit, const
   if (!applies(layer.side, hit.part)) return {};
   Vec3 object{hit.object[0], hit.object[1], hit.object[2]};
   Vec3 surface{hit.surface[0], hit.surface[1], 0};
-  const Affine &toTexture = layer.transform.backward;
+  const Affine &toTexture = layer.transform->backward;
   switch (layer.kind) {
   case TextureLayer::Kind::Solid: return {layer.color1, 1};
   case TextureLayer::Kind::Checker: {

@@ -60,7 +60,7 @@ inline Scene sampledEffectsScene() {
                                    {0.3 + 0.15 * i, 0.8 - 0.2 * j, 0.4 + 0.1 * j}));
   Object mirror = sphereAt({0.5, 1, 1.8}, 0.5, {1, 1, 1});
   mirror.hasMaterial = true;
-  mirror.material.reflection = {0.6, 0.6, 0.6};
+  mirror.material.edit().reflection = {0.6, 0.6, 0.6};
   s.objects.push_back(mirror);
   computeFeatures(s);
   return s;

@@ -139,7 +139,7 @@ TEST(TracerVariantLink, StaticSceneNamesItsOwnFeatures) {
   Fog fog;
   fog.density = 0.1;
   foggy.scene.fogs.push_back(fog);
-  foggy.scene.objects[0].material.reflection = {0.5, 0.5, 0.5};
+  foggy.scene.objects[0].material.edit().reflection = {0.5, 0.5, 0.5};
   foggy.scene.objects[0].hasMaterial = true;
   EXPECT_EQ(compiledTracerName(foggy.input()), "img_tracer_fog_reflection");
 }

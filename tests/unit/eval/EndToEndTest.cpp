@@ -109,9 +109,9 @@ composite {
   ASSERT_EQ(r.scene.objects.size(), 1u);
   const Object &c = r.scene.objects[0];
   ASSERT_EQ(c.children.size(), 4u);
-  EXPECT_EQ(c.children[2].worldFromObject.point({0, 0, 0}), Vec3(4, 0, 0));
-  EXPECT_EQ(c.children[0].material.diffusion.x, 0.5);
-  EXPECT_EQ(c.children[3].material.diffusion.x, 0.1);
+  EXPECT_EQ(c.children[2].worldFromObject->point({0, 0, 0}), Vec3(4, 0, 0));
+  EXPECT_EQ(c.children[0].material->diffusion.x, 0.5);
+  EXPECT_EQ(c.children[3].material->diffusion.x, 0.1);
   EXPECT_NE(r.dump.find("  object sphere center [0, 0, 0] radius 0.5 transform [2, 0, 0, 4; 0, 2, 0, 0; "
                         "0, 0, 2, 0] material custom texture white\n"),
             std::string::npos)

@@ -219,7 +219,7 @@ TEST(Evaluator, TemplatesBuildInsideTheReference) {
   const Object &o = r.scene.objects[0];
   EXPECT_EQ(o.kind, Object::Kind::Sphere);
   EXPECT_EQ(o.scalars[0], 2);
-  EXPECT_EQ(o.worldFromObject.point({0, 0, 0}), Vec3(1, 0, 0));
+  EXPECT_EQ(o.worldFromObject->point({0, 0, 0}), Vec3(1, 0, 0));
 }
 
 TEST(Evaluator, TemplateNestingIsLimited) {

@@ -76,7 +76,7 @@ TEST(SceneBuilder, TransformsComposeInOrderThenEnclosing) {
   ASSERT_TRUE(e.cap.errors.empty()) << e.cap.firstError();
   ASSERT_EQ(s.objects.size(), 1u);
   const Object &comp = s.objects[0];
-  EXPECT_TRUE(near(comp.worldFromObject.point({1, 0, 0}), {2, 0, 5}));
+  EXPECT_TRUE(near(comp.worldFromObject->point({1, 0, 0}), {2, 0, 5}));
   ASSERT_EQ(comp.children.size(), 1u);
   // (0,0,0) → translate (1,0,0) → z_rotate 90 (0,1,0) → scale (0,2,0) → translate (0,2,5)
   const Transform &t = comp.children[0].worldFromObject;
@@ -102,8 +102,8 @@ TEST(SceneBuilder, ChildrenInheritUnlessTheySetTheirOwn) {
   const Object &m = s.objects[0];
   ASSERT_EQ(m.children.size(), 2u);
   const Object &a = m.children[0], &b = m.children[1];
-  EXPECT_EQ(a.material.diffusion.x, 0.1);
-  EXPECT_EQ(b.material.diffusion.x, 0.7);
+  EXPECT_EQ(a.material->diffusion.x, 0.1);
+  EXPECT_EQ(b.material->diffusion.x, 0.7);
   EXPECT_TRUE(b.hasMaterial);
   EXPECT_FALSE(a.shadows);
   EXPECT_FALSE(b.shadows);
@@ -130,8 +130,8 @@ TEST(SceneBuilder, InheritedLayersStayFixedToTheParent) {
   const Object &child = s.objects[0].children[0];
   ASSERT_EQ(child.textures.size(), 1u);
   // The pattern's origin is the composite's origin: (-1, 0, 0) in the child's space.
-  EXPECT_TRUE(near(child.textures[0].transform.forward.point({0, 0, 0}), {-1, 0, 0}));
-  EXPECT_TRUE(s.objects[0].textures[0].transform.isIdentity());
+  EXPECT_TRUE(near(child.textures[0].transform->forward.point({0, 0, 0}), {-1, 0, 0}));
+  EXPECT_TRUE(s.objects[0].textures[0].transform->isIdentity());
 }
 
 TEST(SceneBuilder, InstancesOverrideAndAppend) {
@@ -151,11 +151,11 @@ TEST(SceneBuilder, InstancesOverrideAndAppend) {
   Scene s = e.finish();
   ASSERT_TRUE(e.cap.errors.empty()) << e.cap.firstError();
   ASSERT_EQ(s.objects.size(), 2u);   // the declaration itself is not in the scene
-  EXPECT_EQ(s.objects[0].material.diffusion.x, 0.9);
-  EXPECT_TRUE(near(s.objects[0].worldFromObject.point({0, 0, 0}), {2, 0, 0}));
+  EXPECT_EQ(s.objects[0].material->diffusion.x, 0.9);
+  EXPECT_TRUE(near(s.objects[0].worldFromObject->point({0, 0, 0}), {2, 0, 0}));
   EXPECT_EQ(s.objects[0].loc.locId, 2u);
-  EXPECT_EQ(s.objects[1].material.diffusion.x, 0.1);
-  EXPECT_TRUE(near(s.objects[1].worldFromObject.point({0, 0, 0}), {1, 0, 0}));
+  EXPECT_EQ(s.objects[1].material->diffusion.x, 0.1);
+  EXPECT_TRUE(near(s.objects[1].worldFromObject->point({0, 0, 0}), {1, 0, 0}));
 }
 
 TEST(SceneBuilder, DeclarationValuesWithoutAnOpenConstruct) {
@@ -170,8 +170,8 @@ TEST(SceneBuilder, DeclarationValuesWithoutAnOpenConstruct) {
   });
   Scene s = e.finish();
   ASSERT_TRUE(e.cap.errors.empty()) << e.cap.firstError();
-  EXPECT_EQ(s.objects[0].material.refractionIndex, 1.33);
-  EXPECT_EQ(s.objects[0].material.diffusion.x, 0.01);
+  EXPECT_EQ(s.objects[0].material->refractionIndex, 1.33);
+  EXPECT_EQ(s.objects[0].material->diffusion.x, 0.01);
 }
 
 TEST(SceneBuilder, UnknownDeclarationAndWrongCategory) {

@@ -55,8 +55,8 @@ Scene sampleScene() {
   box.scalars = {1, 1, 1};
   box.worldFromObject = Transform::translate({1, 0, 0});
   box.hasMaterial = true;
-  box.material.transparency = {0.9, 0.9, 0.9};
-  box.material.refractionIndex = 1.33;
+  box.material.edit().transparency = {0.9, 0.9, 0.9};
+  box.material.edit().refractionIndex = 1.33;
   TextureLayer layer{};
   layer.kind = TextureLayer::Kind::ColorMap;
   layer.map.items = {{0, {1, 0, 0}}, {0.5, {0, 0, 1}}};
@@ -188,7 +188,7 @@ TEST(SceneSerialize, BuilderSceneSurvives) {
   Scene back;
   std::string error;
   ASSERT_TRUE(deserializeScene(serializeScene(s), back, error)) << error;
-  EXPECT_EQ(std::memcmp(&back.objects[0].worldFromObject.forward.m, &s.objects[0].worldFromObject.forward.m,
+  EXPECT_EQ(std::memcmp(&back.objects[0].worldFromObject->forward.m, &s.objects[0].worldFromObject->forward.m,
                         sizeof(double) * 12),
             0);
 }
@@ -222,16 +222,16 @@ TEST(SceneSerialize, DefaultsAreCompactAndEverythingElseExact) {
   a.kind = Object::Kind::Sphere;
   a.points = {{0, 0, 0}};
   a.scalars = {1};
-  a.worldFromObject.forward.m[0][1] = -0.0;   // isIdentity() says yes; the bits differ
-  a.material.brightness = 7;                  // not the default, though hasMaterial is false
+  a.worldFromObject.edit().forward.m[0][1] = -0.0;   // isIdentity() says yes; the bits differ
+  a.material.edit().brightness = 7;                  // not the default, though hasMaterial is false
   a.hasMaterial = false;
   s.objects.push_back(a);
   Scene back;
   std::string error;
   ASSERT_TRUE(deserializeScene(serializeScene(s), back, error)) << error;
   ASSERT_EQ(back.objects.size(), 1u);
-  EXPECT_TRUE(std::signbit(back.objects[0].worldFromObject.forward.m[0][1]));
-  EXPECT_EQ(back.objects[0].material.brightness, 7);
+  EXPECT_TRUE(std::signbit(back.objects[0].worldFromObject->forward.m[0][1]));
+  EXPECT_EQ(back.objects[0].material->brightness, 7);
   EXPECT_FALSE(back.objects[0].hasMaterial);
   EXPECT_EQ(serializeScene(back), serializeScene(s));
 }

@@ -195,8 +195,8 @@ TEST(Csg, ShadowsOffObjectsDoNotOcclude) {
 TEST(Csg, TransparentShadowsAreAttenuated) {
   Object glass = sphere({0, 0, 1}, 0.5);
   glass.hasMaterial = true;
-  glass.material.transparency = {0.5, 0.5, 0.5};
-  glass.material.absorptivity = 1;
+  glass.material.edit().transparency = {0.5, 0.5, 0.5};
+  glass.material.edit().absorptivity = 1;
   std::vector<Object> objects{glass};
   SceneGeometry g;
   g.build(objects, {});

@@ -91,7 +91,7 @@ TEST(Render, PictureDoesNotDependOnThreadCount) {
   s.lights[0].dimension = 0.5;   // soft shadows: sampled
   s.camera->aperture = 2;        // depth of field: sampled
   s.objects[0].hasMaterial = true;
-  s.objects[0].material.reflection = {0.3, 0.3, 0.3};
+  s.objects[0].material.edit().reflection = {0.3, 0.3, 0.3};
   RenderOptions o = small(40, 30);
   o.spp = 4;
   o.seed = 11;
@@ -112,7 +112,7 @@ TEST(Render, PictureDoesNotDependOnThreadCount) {
 TEST(Render, ScaledAndTranslatedScenesGiveTheSamePicture) {
   Scene base = sphereOnFloor();
   base.objects[0].hasMaterial = true;
-  base.objects[0].material.reflection = {0.4, 0.4, 0.4};
+  base.objects[0].material.edit().reflection = {0.4, 0.4, 0.4};
   Image ref = renderOk(base, small());
   for (double scale : {1e-4, 1e5}) {
     for (Vec3 shift : {Vec3{0, 0, 0}, Vec3{1e3, -2e3, 5e2}}) {
@@ -146,11 +146,11 @@ TEST(Render, FresnelReflectanceOfAGlassSlabAtNormalIncidence) {
   Object slab = box({-10, -10, -1}, 20, 20, 1);
   slab.hasMaterial = true;
   slab.material = Material{};
-  slab.material.diffusion = {0, 0, 0};
-  slab.material.specular = {0, 0, 0};
-  slab.material.transparency = {1, 1, 1};
-  slab.material.refractionIndex = 1.5;
-  slab.material.absorptivity = 200;
+  slab.material.edit().diffusion = {0, 0, 0};
+  slab.material.edit().specular = {0, 0, 0};
+  slab.material.edit().transparency = {1, 1, 1};
+  slab.material.edit().refractionIndex = 1.5;
+  slab.material.edit().absorptivity = 200;
   s.objects = {slab};
   Image img = renderOk(s, small(8, 8));
   EXPECT_NEAR(img.at(4, 4).x, 0.04, 1e-6);
@@ -182,11 +182,11 @@ TEST(Render, DegenerateObjectsWarnAndAreSkipped) {
 TEST(Render, NoNaNEvenWithHostileMaterials) {
   Scene s = sphereOnFloor();
   s.objects[0].hasMaterial = true;
-  s.objects[0].material.transparency = {1, 1, 1};
-  s.objects[0].material.reflection = {1, 1, 1};
-  s.objects[0].material.refractionIndex = 10;
-  s.objects[0].material.brightness = 0;
-  s.objects[0].material.angularReflectivity = 50;
+  s.objects[0].material.edit().transparency = {1, 1, 1};
+  s.objects[0].material.edit().reflection = {1, 1, 1};
+  s.objects[0].material.edit().refractionIndex = 10;
+  s.objects[0].material.edit().brightness = 0;
+  s.objects[0].material.edit().angularReflectivity = 50;
   s.lights[0].fadeDistance = 0;
   RenderOptions o = small(32, 24);
   o.maxDepth = 30;

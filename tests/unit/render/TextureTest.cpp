@@ -112,8 +112,8 @@ TEST(Texture, CompiledShaderIsCalledWithAFullHit) {
   cyl.worldFromObject = Transform::translate({0, 0, -0.25});
   cyl.textureShader = 0;
   cyl.hasMaterial = true;
-  cyl.material.specular = {0, 0, 0};
-  cyl.material.diffusion = {1, 1, 1};
+  cyl.material.edit().specular = {0, 0, 0};
+  cyl.material.edit().diffusion = {1, 1, 1};
   s.objects = {cyl};
   ImgTextureFn fns[] = {fakeTexture};
   ShaderTable table{1, fns, 0, nullptr, 0, nullptr};
