@@ -5,6 +5,7 @@
 
 #include "runtime/noise/CosineWeight.h"
 #include "runtime/noise/NoiseOctavesAvx2.h"
+#include "runtime/noise/NoiseOctavesAvx512.h"
 #include "runtime/scene/Scene.h"
 
 #include <cmath>
@@ -159,12 +160,17 @@ extern "C" void img_noise_octaves(double x, double y, double z, double f0, uint3
   double freq = f0;
   uint32_t k = 0;
   if (!blur && imagin::noise_avx2::available()) {
-    for (; k < count; k += 4) {
-      // A last group of fewer than four repeats its first octave's point in
-      // the spare lanes, whose results are dropped.
-      const uint32_t n = count - k < 4 ? count - k : 4;
-      double X[4], Y[4], Z[4], e4[4], g4[12];
-      for (uint32_t i = 0; i < 4; ++i) {
+    // Groups of eight octaves where the CPU has AVX-512 and more than four
+    // are left, else of four.
+    const bool wide = imagin::noise_avx512::available();
+    while (k < count) {
+      const uint32_t left = count - k;
+      const uint32_t lanes = wide && left > 4 ? 8 : 4;
+      // A last group of fewer than `lanes` octaves repeats its first
+      // octave's point in the spare lanes, whose results are dropped.
+      const uint32_t n = left < lanes ? left : lanes;
+      double X[8], Y[8], Z[8], eg[8], gg[24];
+      for (uint32_t i = 0; i < lanes; ++i) {
         if (i < n) {
           X[i] = x * freq;
           Y[i] = y * freq;
@@ -174,16 +180,20 @@ extern "C" void img_noise_octaves(double x, double y, double z, double f0, uint3
           X[i] = X[0], Y[i] = Y[0], Z[i] = Z[0];
         }
       }
-      if (imagin::noise_avx2::octaves4(X, Y, Z, k, interpolation == IMG_NOISE_COSINE, e4, grad ? g4 : nullptr)) {
+      const bool cosine = interpolation == IMG_NOISE_COSINE;
+      const bool done = lanes == 8 ? imagin::noise_avx512::octaves8(X, Y, Z, k, cosine, eg, grad ? gg : nullptr)
+                                   : imagin::noise_avx2::octaves4(X, Y, Z, k, cosine, eg, grad ? gg : nullptr);
+      if (done) {
         for (uint32_t i = 0; i < n; ++i) {
-          e[k + i] = e4[i];
+          e[k + i] = eg[i];
           if (grad)
-            for (int a = 0; a < 3; ++a) grad[3 * (k + i) + a] = g4[3 * i + a];
+            for (int a = 0; a < 3; ++a) grad[3 * (k + i) + a] = gg[3 * i + a];
         }
       } else {
         for (uint32_t i = 0; i < n; ++i)
           e[k + i] = img_noise_octave(X[i], Y[i], Z[i], k + i, interpolation, blur, grad ? grad + 3 * (k + i) : nullptr);
       }
+      k += n;
     }
     return;
   }

@@ -1,9 +1,11 @@
-// img_noise_octaves (all octaves at once, four side by side on an AVX2 CPU)
+// img_noise_octaves (all octaves at once, four or eight side by side on an
+// AVX2 or AVX-512 CPU)
 // must give exactly the bits of img_noise_octave octave by octave: values and
 // gradients, linear and cosine, blurred or not, at coordinates that cross
 // cell boundaries, wrap the 2^32 lattice, or are not finite.
 #include "runtime/noise/Noise.h"
 #include "runtime/noise/NoiseOctavesAvx2.h"
+#include "runtime/noise/NoiseOctavesAvx512.h"
 
 #include <gtest/gtest.h>
 
@@ -84,6 +86,33 @@ TEST(NoiseOctaves, FourLaneKernelMatchesTheScalarOctave) {
   }
   double X[4] = {0, 1, NAN, 3}, Y[4] = {0, 0, 0, 0}, Z[4] = {0, 0, 0, 0}, e[4];
   EXPECT_FALSE(imagin::noise_avx2::octaves4(X, Y, Z, 0, true, e, nullptr));
+}
+
+// The eight-lane kernel on its own, where the CPU has it.
+TEST(NoiseOctaves, EightLaneKernelMatchesTheScalarOctave) {
+  if (!imagin::noise_avx512::available()) GTEST_SKIP() << "no AVX-512 on this CPU (or IMAGIN_NO_AVX512 set)";
+  std::mt19937_64 rng(7);
+  for (int round = 0; round < 20000; ++round) {
+    double X[8], Y[8], Z[8], e[8], g[24];
+    for (int i = 0; i < 8; ++i) X[i] = randomCoordinate(rng), Y[i] = randomCoordinate(rng), Z[i] = randomCoordinate(rng);
+    uint32_t first = uint32_t(rng() % 13);
+    bool cosine = rng() % 2;
+    bool withGradient = rng() % 4 != 0;
+    ASSERT_TRUE(imagin::noise_avx512::octaves8(X, Y, Z, first, cosine, e, withGradient ? g : nullptr));
+    for (int i = 0; i < 8; ++i) {
+      double want[3];
+      double v = img_noise_octave(X[i], Y[i], Z[i], first + uint32_t(i), cosine ? IMG_NOISE_COSINE : IMG_NOISE_LINEAR,
+                                  0, want);
+      ASSERT_TRUE(sameBits(e[i], v)) << "lane " << i << " X " << X[i];
+      if (withGradient)
+        for (int a = 0; a < 3; ++a) ASSERT_TRUE(sameBits(g[3 * i + a], want[a])) << "lane " << i << " axis " << a;
+    }
+  }
+  double X[8] = {0, 1, 2, 3, 4, 5, INFINITY, 7}, Y[8] = {}, Z[8] = {}, e[8];
+  EXPECT_FALSE(imagin::noise_avx512::octaves8(X, Y, Z, 0, true, e, nullptr));
+  X[6] = 6;
+  Z[2] = NAN;
+  EXPECT_FALSE(imagin::noise_avx512::octaves8(X, Y, Z, 0, false, e, nullptr));
 }
 
 } // namespace
