@@ -315,6 +315,18 @@ def race_line(entry):
         fmt(entry["ratio"], 3), fmt(entry["exe_ratio"], 3), every)
 
 
+def less_start(points, start):
+    """points: [(time, error)] of whole commands; start: the wall time of
+    the same renderer's command at 1x1 pixels (process start, parsing,
+    compiling or loading the compiled scene, and whatever fixed waits the
+    program has). Returns the points with that subtracted, dropping a rung
+    not clearly longer than the start (its difference is timing noise);
+    [] when start is unknown."""
+    if not start or start <= 0:
+        return []
+    return [(t - start, e) for t, e in points if t and t - start > 0.02 * t + 0.005]
+
+
 def time_to_reach(points, target):
     """points: [(time, error)] in the order of the ladder. Returns (time,
     how) for the first crossing of `target`, interpolated in log-log between
@@ -730,6 +742,7 @@ class Bench:
             ref = self.povray_reference(scene, pov, work, ref_q, size)
             if not ref:
                 continue
+            pov_start = self.povray_start(scene, pov, work)
             pov_points = []
             for q in ladder:
                 out = os.path.join(work, "%s-q%d.png" % (scene["name"], q))
@@ -782,8 +795,39 @@ class Bench:
                          exe_subdiv=reach("subdivision", ours("exe-subdiv")),
                          povray=reach("uniform", pov_points), povray_adaptive=reach("adaptive", pov_adaptive))
             entry = race_entry(scene["name"], modes)
+            # The same race less each command's fixed start (its 1x1 run):
+            # what the renderers' sampling and tracing cost on their own.
+            info = self.compile_info.get(scene["name"], {})
+            starts = dict(jit=info.get("jit_startup_s"), exe=info.get("exe_startup_s"), povray=pov_start)
+            net_modes = {k: reach(mode, less_start(points, starts[k.split("_")[0]]))
+                         for k, (mode, points) in dict(
+                             jit=("uniform", ours("jit")), jit_adaptive=("adaptive", ours("jit-adaptive")),
+                             jit_subdiv=("subdivision", ours("jit-subdiv")), exe=("uniform", ours("exe")),
+                             exe_adaptive=("adaptive", ours("exe-adaptive")),
+                             exe_subdiv=("subdivision", ours("exe-subdiv")), povray=("uniform", pov_points),
+                             povray_adaptive=("adaptive", pov_adaptive)).items()
+                         if k in modes}
+            entry["net"] = race_entry(scene["name"], net_modes)
+            entry["starts"] = starts
             self.race.append(entry)
             print("  race %s" % race_line(entry), flush=True)
+            print("  race less each 1x1 start (jit %s s, exe %s s, POV-Ray %s s): %s" % (
+                fmt(starts["jit"], 3), fmt(starts["exe"], 3), fmt(pov_start, 3), race_line(entry["net"])), flush=True)
+
+    def povray_start(self, scene, pov, work):
+        """Wall time of POV-Ray's command at 1x1 pixels without antialiasing,
+        the fastest of --repeat runs (at least 2): its start, parse and fixed
+        waits. None when it failed."""
+        out = os.path.join(work, "%s-1x1.png" % scene["name"])
+        best = None
+        for _ in range(max(2, self.args.repeat)):
+            r = run_measured(self.povray_cmd(scene, os.path.basename(pov), os.path.basename(out), 1, (1, 1)),
+                             cwd=work, timeout=self.args.timeout)
+            if not r.ok:
+                self.skipped.append("race %s 1x1: povray failed: %s" % (scene["name"], r.describe()))
+                return None
+            best = r.wall if best is None else min(best, r.wall)
+        return best
 
     def povray_reference(self, scene, pov, work, quality, size):
         """POV-Ray's converged picture of a scene, kept in bench/.cache/ under
@@ -1024,6 +1068,27 @@ class Bench:
                     ADAPTIVE_SPP_MIN, ADAPTIVE_SPP_MAX, ",".join("%g" % e for e in self.args.adaptive_ladder) or "none",
                     POVRAY_ADAPTIVE_THRESHOLD, ",".join(map(str, self.args.povray_adaptive_ladder)) or "none",
                     format_subdivision_ladder(self.args.subdivision_ladder) or "none"))
+            nets = [r for r in self.race if r.get("net")]
+            if nets:
+                add("")
+                add("The same race less each command's start: every rung's time less the wall time of the same "
+                    "renderer's command at 1x1 pixels, then the time to RMSE %.2f as above:" % RACE_TARGET_RMSE)
+                add("")
+                add("| scene | imaginc --jit at 1x1 s | executable at 1x1 s | POV-Ray at 1x1 s | imaginc --jit s "
+                    "| executable s | POV-Ray s | POV-Ray / imaginc --jit | POV-Ray / executable |")
+                add("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+                for r in nets:
+                    n, st = r["net"], r["starts"]
+                    add("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                        r["scene"], fmt(st.get("jit"), 3), fmt(st.get("exe"), 3), fmt(st.get("povray"), 3),
+                        fmt(n["imaginc"][1], 3), fmt(n["exe"][1], 3), fmt(n["povray"][1], 3),
+                        fmt(n["ratio"], 3), fmt(n.get("exe_ratio"), 3)))
+                add("")
+                add("At 1x1: imaginc --jit starts, loads the cached compiled scene, evaluates the script and "
+                    "builds the scene; the executable starts and loads its scene; POV-Ray starts, parses the scene "
+                    "and passes messages between its front end and its renderer (waits of up to 50 ms each, most of "
+                    "its start on a small scene). The ratios of this table measure sampling and tracing alone; "
+                    "the issue's target is stated on whole commands, the table before.")
         if self.scaling:
             add("")
             add("## Time per ray against object count (1 spp, %dx%d)" % tuple(self.args.size))

@@ -127,6 +127,29 @@ class Subdivision(unittest.TestCase):
         self.assertEqual(e["exe"], ("adaptive", 0.7, "interpolated"))
         self.assertAlmostEqual(e["ratio"], 3.5)
 
+    def test_less_start_subtracts_and_drops_rungs_within_the_noise(self):
+        pts = [(1.0, 0.02), (0.71, 0.03), (2.5, 0.01), (None, 0.5)]
+        self.assertEqual(run_bench.less_start(pts, 0.7), [(1.0 - 0.7, 0.02), (2.5 - 0.7, 0.01)])
+        self.assertEqual(run_bench.less_start(pts, None), [])
+        self.assertEqual(run_bench.less_start(pts, 0), [])
+        # Less the start, the same crossing: 0.3 s at 0.02, 1.8 s at 0.01.
+        t, how = run_bench.time_to_reach(run_bench.less_start(pts, 0.7), 0.01)
+        self.assertEqual(how, "interpolated")
+        self.assertAlmostEqual(t, 1.8)
+
+    def test_net_race_table(self):
+        with tempfile.TemporaryDirectory() as out:
+            args = run_bench.parse_args(["--out", out, "--no-adaptive"])
+            bench = run_bench.Bench(args, run_bench.Tools(out))
+            e = run_bench.race_entry("tex", self.modes(jit=(0.3, "interpolated"), povray=(1.3, "interpolated")))
+            e["net"] = run_bench.race_entry("tex", self.modes(jit=(0.28, "interpolated"),
+                                                              povray=(0.6, "interpolated")))
+            e["starts"] = dict(jit=0.02, exe=None, povray=0.7)
+            bench.race.append(e)
+            text = "\n".join(bench.summary_lines())
+        self.assertIn("The same race less each command's start", text)
+        self.assertIn("| tex | 0.02 | - | 0.7 | 0.28 | - | 0.6 | 2.14 | - |", text)
+
     def test_race_without_the_executable_or_subdivision(self):
         modes = self.modes(jit=(1.0, "interpolated"), povray=(2.0, "interpolated"))
         del modes["jit_subdiv"], modes["exe_subdiv"]
