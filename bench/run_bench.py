@@ -327,6 +327,20 @@ def less_start(points, start):
     return [(t - start, e) for t, e in points if t and t - start > 0.02 * t + 0.005]
 
 
+POVRAY_TIME_LINE = re.compile(r"^\s*(Parse|Bounding|Photon|Radiosity|Trace) Time:.*\(([0-9.]+) seconds\)", re.M)
+
+
+def povray_own_seconds(text):
+    """The seconds POV-Ray's statistics give for parsing, bounding, photons,
+    radiosity and tracing (what it spends on the scene itself, without its
+    start, its front end's message waits and writing the picture); None when
+    it printed no Trace Time."""
+    parts = {name: float(sec) for name, sec in POVRAY_TIME_LINE.findall(text)}
+    if "Trace" not in parts:
+        return None
+    return sum(parts.values())
+
+
 def time_to_reach(points, target):
     """points: [(time, error)] in the order of the ladder. Returns (time,
     how) for the first crossing of `target`, interpolated in log-log between
@@ -743,7 +757,7 @@ class Bench:
             if not ref:
                 continue
             pov_start = self.povray_start(scene, pov, work)
-            pov_points = []
+            pov_points, pov_own = [], []
             for q in ladder:
                 out = os.path.join(work, "%s-q%d.png" % (scene["name"], q))
                 r = self.timed(self.povray_cmd(scene, os.path.basename(pov), os.path.basename(out),
@@ -753,13 +767,14 @@ class Bench:
                     continue
                 m = compare(self.tools, out, ref, self.failures) or {}
                 pov_points.append((r.wall, m.get("rmse")))
+                pov_own.append((povray_own_seconds(r.stdout + r.stderr), m.get("rmse")))
                 self.add_row(scene=scene["name"], mode="povray", spp=q * q if q > 1 else 1,
                              width=size[0], height=size[1], threads=self.args.threads or os.cpu_count(),
                              wall_s=r.wall, peak_rss_mb=r.maxrss_kb / 1024.0, rmse=m.get("rmse"),
                              relmse=m.get("relmse"), flip=m.get("flip"), flip_max=m.get("flip_max"),
                              worst=m.get("worst"), over_k=m.get("over_k"), povray_quality=q)
                 print("  povray q%-3d %8.3f s  rmse %s" % (q, r.wall, fmt(m.get("rmse"))), flush=True)
-            pov_adaptive = []
+            pov_adaptive, pov_adaptive_own = [], []
             for depth in self.args.povray_adaptive_ladder:
                 out = os.path.join(work, "%s-adaptive-r%d.png" % (scene["name"], depth))
                 r = self.timed(self.povray_cmd(scene, os.path.basename(pov), os.path.basename(out),
@@ -770,6 +785,7 @@ class Bench:
                     continue
                 m = compare(self.tools, out, ref, self.failures) or {}
                 pov_adaptive.append((r.wall, m.get("rmse")))
+                pov_adaptive_own.append((povray_own_seconds(r.stdout + r.stderr), m.get("rmse")))
                 self.add_row(scene=scene["name"], mode="povray-adaptive", spp=(2 ** depth + 1) ** 2,
                              width=size[0], height=size[1], threads=self.args.threads or os.cpu_count(),
                              wall_s=r.wall, peak_rss_mb=r.maxrss_kb / 1024.0, rmse=m.get("rmse"),
@@ -795,24 +811,31 @@ class Bench:
                          exe_subdiv=reach("subdivision", ours("exe-subdiv")),
                          povray=reach("uniform", pov_points), povray_adaptive=reach("adaptive", pov_adaptive))
             entry = race_entry(scene["name"], modes)
-            # The same race less each command's fixed start (its 1x1 run):
-            # what the renderers' sampling and tracing cost on their own.
+            # The same race without each command's fixed start: imaginc's
+            # times less its command at 1x1 (process start, cached compiled
+            # scene, script, scene build), POV-Ray's as its own statistics
+            # give them (parse, bounding and trace: its front end's waits
+            # overlap its work, so subtracting its 1x1 command would take
+            # too much off).
             info = self.compile_info.get(scene["name"], {})
             starts = dict(jit=info.get("jit_startup_s"), exe=info.get("exe_startup_s"), povray=pov_start)
-            net_modes = {k: reach(mode, less_start(points, starts[k.split("_")[0]]))
-                         for k, (mode, points) in dict(
-                             jit=("uniform", ours("jit")), jit_adaptive=("adaptive", ours("jit-adaptive")),
-                             jit_subdiv=("subdivision", ours("jit-subdiv")), exe=("uniform", ours("exe")),
-                             exe_adaptive=("adaptive", ours("exe-adaptive")),
-                             exe_subdiv=("subdivision", ours("exe-subdiv")), povray=("uniform", pov_points),
-                             povray_adaptive=("adaptive", pov_adaptive)).items()
-                         if k in modes}
+            net_points = dict(
+                jit=("uniform", less_start(ours("jit"), starts["jit"])),
+                jit_adaptive=("adaptive", less_start(ours("jit-adaptive"), starts["jit"])),
+                jit_subdiv=("subdivision", less_start(ours("jit-subdiv"), starts["jit"])),
+                exe=("uniform", less_start(ours("exe"), starts["exe"])),
+                exe_adaptive=("adaptive", less_start(ours("exe-adaptive"), starts["exe"])),
+                exe_subdiv=("subdivision", less_start(ours("exe-subdiv"), starts["exe"])),
+                povray=("uniform", pov_own), povray_adaptive=("adaptive", pov_adaptive_own))
+            net_modes = {k: reach(mode, points) for k, (mode, points) in net_points.items() if k in modes}
             entry["net"] = race_entry(scene["name"], net_modes)
             entry["starts"] = starts
             self.race.append(entry)
             print("  race %s" % race_line(entry), flush=True)
-            print("  race less each 1x1 start (jit %s s, exe %s s, POV-Ray %s s): %s" % (
-                fmt(starts["jit"], 3), fmt(starts["exe"], 3), fmt(pov_start, 3), race_line(entry["net"])), flush=True)
+            print("  race without starts (imaginc less its 1x1 command: jit %s s, exe %s s; POV-Ray's own "
+                  "statistics; its 1x1 command %s s): %s" % (
+                      fmt(starts["jit"], 3), fmt(starts["exe"], 3), fmt(pov_start, 3), race_line(entry["net"])),
+                  flush=True)
 
     def povray_start(self, scene, pov, work):
         """Wall time of POV-Ray's command at 1x1 pixels without antialiasing,
@@ -1071,8 +1094,9 @@ class Bench:
             nets = [r for r in self.race if r.get("net")]
             if nets:
                 add("")
-                add("The same race less each command's start: every rung's time less the wall time of the same "
-                    "renderer's command at 1x1 pixels, then the time to RMSE %.2f as above:" % RACE_TARGET_RMSE)
+                add("The same race without each command's start: imaginc's rungs less the wall time of the same "
+                    "command at 1x1 pixels; POV-Ray's as its own statistics give them (parse, bounding and trace "
+                    "time); then the time to RMSE %.2f as above:" % RACE_TARGET_RMSE)
                 add("")
                 add("| scene | imaginc --jit at 1x1 s | executable at 1x1 s | POV-Ray at 1x1 s | imaginc --jit s "
                     "| executable s | POV-Ray s | POV-Ray / imaginc --jit | POV-Ray / executable |")
@@ -1086,9 +1110,11 @@ class Bench:
                 add("")
                 add("At 1x1: imaginc --jit starts, loads the cached compiled scene, evaluates the script and "
                     "builds the scene; the executable starts and loads its scene; POV-Ray starts, parses the scene "
-                    "and passes messages between its front end and its renderer (waits of up to 50 ms each, most of "
-                    "its start on a small scene). The ratios of this table measure sampling and tracing alone; "
-                    "the issue's target is stated on whole commands, the table before.")
+                    "and passes messages between its front end and its renderer on timed waits of up to 50 ms, "
+                    "most of its command on a small scene. Those waits overlap its rendering, so its 1x1 time "
+                    "is not subtracted: its statistics are used instead. imaginc's times still include writing "
+                    "the picture. The ratios of this table compare sampling and tracing; the issue's target is "
+                    "stated on whole commands, the table before.")
         if self.scaling:
             add("")
             add("## Time per ray against object count (1 spp, %dx%d)" % tuple(self.args.size))

@@ -137,6 +137,15 @@ class Subdivision(unittest.TestCase):
         self.assertEqual(how, "interpolated")
         self.assertAlmostEqual(t, 1.8)
 
+    def test_povray_own_seconds(self):
+        text = ("  Parse Time:       0 hours  0 minutes  0 seconds (0.005 seconds)\n"
+                "  Bounding Time:    0 hours  0 minutes  0 seconds (0.001 seconds)\n"
+                "Render Time:\n  Photon Time:      No photons\n  Radiosity Time:   No radiosity\n"
+                "  Trace Time:       0 hours  0 minutes  1 seconds (1.134 seconds)\n"
+                "              using 2 thread(s) with 2.201 CPU-seconds total\n")
+        self.assertAlmostEqual(run_bench.povray_own_seconds(text), 1.14)
+        self.assertIsNone(run_bench.povray_own_seconds("  Parse Time: 0 hours (0.005 seconds)\n"))
+
     def test_net_race_table(self):
         with tempfile.TemporaryDirectory() as out:
             args = run_bench.parse_args(["--out", out, "--no-adaptive"])
@@ -147,7 +156,7 @@ class Subdivision(unittest.TestCase):
             e["starts"] = dict(jit=0.02, exe=None, povray=0.7)
             bench.race.append(e)
             text = "\n".join(bench.summary_lines())
-        self.assertIn("The same race less each command's start", text)
+        self.assertIn("The same race without each command's start", text)
         self.assertIn("| tex | 0.02 | - | 0.7 | 0.28 | - | 0.6 | 2.14 | - |", text)
 
     def test_race_without_the_executable_or_subdivision(self):
