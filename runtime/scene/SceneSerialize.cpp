@@ -10,6 +10,7 @@
 #include "runtime/math/Fingerprint.h"
 
 #include <cstring>
+#include <optional>
 
 namespace imagin {
 namespace {
@@ -17,10 +18,25 @@ namespace {
 constexpr char kMagic[4] = {'I', 'M', 'G', 'S'};
 constexpr int kMaxNesting = 10000;   // composites within composites
 
+// The writers' memory of the last material written: a loop of objects with
+// one material stores it once (format 3), then a flag an object.
+struct LastMaterialWritten {
+  bool have = false;
+  Material value;
+  // True when m equals, bit for bit, the last one written; else m is now it.
+  bool repeats(const Material &m) {
+    if (have && std::memcmp(&value, &m, sizeof(Material)) == 0) return true;
+    value = m;
+    have = true;
+    return false;
+  }
+};
+
 class Writer {
 public:
   static constexpr bool reading = false;
   std::string out;
+  LastMaterialWritten lastMaterial;
 
   void u8(uint8_t &v) { out.push_back(static_cast<char>(v)); }
   void u32(uint32_t &v) {
@@ -66,6 +82,7 @@ class Digest {
 public:
   static constexpr bool reading = false;
   Fingerprint print;
+  LastMaterialWritten lastMaterial;
 
   void u8(uint8_t &v) { print.addU64(v); }
   void u32(uint32_t &v) { print.addU64(v); }
@@ -99,6 +116,9 @@ public:
 
   SharedValue<Transform> interned(const Transform &t) { return transforms_(t); }
   SharedValue<Material> interned(const Material &m) { return materials_(m); }
+
+  // The last material read, for the objects that repeat it.
+  std::optional<SharedValue<Material>> lastMaterial;
 
   void u8(uint8_t &v) {
     v = 0;
@@ -375,7 +395,23 @@ template <class A> void io(A &a, Object &o) {
   bool material = true;
   if constexpr (!A::reading) material = o.hasMaterial || !o.material.holdsDefault();
   a.flag(material);
-  if (material) io(a, o.material);
+  if (material) {
+    // A material equal to the last one written is one flag (format 3).
+    bool repeat = false;
+    if constexpr (!A::reading) repeat = a.lastMaterial.repeats(o.material.get());
+    a.flag(repeat);
+    if constexpr (A::reading) {
+      if (repeat && !a.lastMaterial) return a.fail("an object repeats a material before any was written");
+      if (repeat) {
+        o.material = *a.lastMaterial;
+      } else {
+        io(a, o.material);
+        a.lastMaterial = o.material;
+      }
+    } else if (!repeat) {
+      io(a, o.material);
+    }
+  }
   list(a, o.textures, [&](TextureLayer &L) { io(a, L); });
   list(a, o.bumps, [&](BumpsLayer &L) { io(a, L); });
   a.en(o.localBase, 2);

@@ -15,7 +15,7 @@
 
 namespace imagin {
 
-inline constexpr uint32_t kSceneFormatVersion = 2;
+inline constexpr uint32_t kSceneFormatVersion = 3;
 
 std::string serializeScene(const Scene &scene);
 

@@ -236,4 +236,44 @@ TEST(SceneSerialize, DefaultsAreCompactAndEverythingElseExact) {
   EXPECT_EQ(serializeScene(back), serializeScene(s));
 }
 
+// Format 3: a material equal to the last one written is one flag, and every
+// object reads back its own material exactly, however the materials alternate.
+TEST(SceneSerialize, ARepeatedMaterialIsStoredOnce) {
+  auto sceneOf = [](int n, int distinct) {
+    Scene s;
+    for (int i = 0; i < n; ++i) {
+      Object o{};
+      o.kind = Object::Kind::Sphere;
+      o.points = {{double(i), 0, 0}};
+      o.scalars = {0.5};
+      Material m;
+      m.brightness = 10 + i % distinct;
+      o.material = m;
+      o.hasMaterial = true;
+      s.objects.push_back(o);
+    }
+    return s;
+  };
+  // 100 more spheres of one material: no more than 100 flags more each
+  // than 100 more without any (the material's 18 doubles are written once).
+  const size_t one = serializeScene(sceneOf(200, 1)).size() - serializeScene(sceneOf(100, 1)).size();
+  const size_t every = serializeScene(sceneOf(200, 200)).size() - serializeScene(sceneOf(100, 200)).size();
+  EXPECT_GE(every, one + 100 * sizeof(Material));
+
+  for (int distinct : {1, 2, 3}) {
+    Scene s = sceneOf(30, distinct);
+    Scene back;
+    std::string error;
+    ASSERT_TRUE(deserializeScene(serializeScene(s), back, error)) << error;
+    ASSERT_EQ(back.objects.size(), 30u);
+    for (int i = 0; i < 30; ++i) {
+      EXPECT_EQ(back.objects[size_t(i)].material->brightness, 10 + i % distinct) << "object " << i;
+      if (distinct == 1) {
+        EXPECT_EQ(back.objects[size_t(i)].material.shared(), back.objects[0].material.shared());
+      }
+    }
+    EXPECT_EQ(serializeScene(back), serializeScene(s));
+  }
+}
+
 } // namespace
