@@ -331,14 +331,15 @@ POVRAY_TIME_LINE = re.compile(r"^\s*(Parse|Bounding|Photon|Radiosity|Trace) Time
 
 
 def povray_own_seconds(text):
-    """The seconds POV-Ray's statistics give for parsing, bounding, photons,
-    radiosity and tracing (what it spends on the scene itself, without its
-    start, its front end's message waits and writing the picture); None when
-    it printed no Trace Time."""
+    """The seconds POV-Ray's statistics give for rendering: photons,
+    radiosity and tracing. Not parsing and bounding, which correspond to
+    what imaginc's 1x1 command (subtracted from its times) does: evaluate
+    the script, build the scene and its BVH. None when it printed no Trace
+    Time."""
     parts = {name: float(sec) for name, sec in POVRAY_TIME_LINE.findall(text)}
     if "Trace" not in parts:
         return None
-    return sum(parts.values())
+    return sum(v for name, v in parts.items() if name not in ("Parse", "Bounding"))
 
 
 def time_to_reach(points, target):
@@ -811,12 +812,11 @@ class Bench:
                          exe_subdiv=reach("subdivision", ours("exe-subdiv")),
                          povray=reach("uniform", pov_points), povray_adaptive=reach("adaptive", pov_adaptive))
             entry = race_entry(scene["name"], modes)
-            # The same race without each command's fixed start: imaginc's
+            # The same race without each command's start: imaginc's
             # times less its command at 1x1 (process start, cached compiled
-            # scene, script, scene build), POV-Ray's as its own statistics
-            # give them (parse, bounding and trace: its front end's waits
-            # overlap its work, so subtracting its 1x1 command would take
-            # too much off).
+            # scene, script, scene and BVH build), POV-Ray's trace time from
+            # its own statistics (its front end's waits overlap its work, so
+            # subtracting its 1x1 command would take too much off).
             info = self.compile_info.get(scene["name"], {})
             starts = dict(jit=info.get("jit_startup_s"), exe=info.get("exe_startup_s"), povray=pov_start)
             net_points = dict(
@@ -1095,8 +1095,9 @@ class Bench:
             if nets:
                 add("")
                 add("The same race without each command's start: imaginc's rungs less the wall time of the same "
-                    "command at 1x1 pixels; POV-Ray's as its own statistics give them (parse, bounding and trace "
-                    "time); then the time to RMSE %.2f as above:" % RACE_TARGET_RMSE)
+                    "command at 1x1 pixels (the script, the scene and its BVH built, one pixel); POV-Ray's trace "
+                    "time as its own statistics give it (parsing and bounding left out likewise); then the time "
+                    "to RMSE %.2f as above:" % RACE_TARGET_RMSE)
                 add("")
                 add("| scene | imaginc --jit at 1x1 s | executable at 1x1 s | POV-Ray at 1x1 s | imaginc --jit s "
                     "| executable s | POV-Ray s | POV-Ray / imaginc --jit | POV-Ray / executable |")

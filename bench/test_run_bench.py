@@ -143,7 +143,7 @@ class Subdivision(unittest.TestCase):
                 "Render Time:\n  Photon Time:      No photons\n  Radiosity Time:   No radiosity\n"
                 "  Trace Time:       0 hours  0 minutes  1 seconds (1.134 seconds)\n"
                 "              using 2 thread(s) with 2.201 CPU-seconds total\n")
-        self.assertAlmostEqual(run_bench.povray_own_seconds(text), 1.14)
+        self.assertAlmostEqual(run_bench.povray_own_seconds(text), 1.134)   # trace only
         self.assertIsNone(run_bench.povray_own_seconds("  Parse Time: 0 hours (0.005 seconds)\n"))
 
     def test_net_race_table(self):
