@@ -197,6 +197,15 @@ TEST(SceneSerialize, BuilderSceneSurvives) {
 
 namespace {
 
+// A sphere of radius 0.5 at (x, 0, 0), with the defaults otherwise.
+Object sphereAt(double x) {
+  Object o{};
+  o.kind = Object::Kind::Sphere;
+  o.points = {{x, 0, 0}};
+  o.scalars = {0.5};
+  return o;
+}
+
 // Identity transforms and default materials are stored as one flag; anything
 // else, even a transform that only differs from the identity by the sign of a
 // zero, or a non-default material of an object with hasMaterial false, comes
@@ -205,10 +214,7 @@ TEST(SceneSerialize, DefaultsAreCompactAndEverythingElseExact) {
   auto sizeWith = [](int n, bool transformed) {
     Scene s;
     for (int i = 0; i < n; ++i) {
-      Object o{};
-      o.kind = Object::Kind::Sphere;
-      o.points = {{double(i), 0, 0}};
-      o.scalars = {0.5};
+      Object o = sphereAt(i);
       if (transformed) o.worldFromObject = Transform::translate({1, 2, 3});
       s.objects.push_back(o);
     }
@@ -242,10 +248,7 @@ TEST(SceneSerialize, ARepeatedMaterialIsStoredOnce) {
   auto sceneOf = [](int n, int distinct) {
     Scene s;
     for (int i = 0; i < n; ++i) {
-      Object o{};
-      o.kind = Object::Kind::Sphere;
-      o.points = {{double(i), 0, 0}};
-      o.scalars = {0.5};
+      Object o = sphereAt(i);
       Material m;
       m.brightness = 10 + i % distinct;
       o.material = m;
