@@ -12,8 +12,6 @@
 namespace imagin {
 
 namespace {
-const Material kDefaultMaterial{};
-
 bool readsSurfaceCoordinates(const Object &o) {
   if (!o.bumps.empty()) return true;
   for (const TextureLayer &l : o.textures)
@@ -25,8 +23,10 @@ bool readsSurfaceCoordinates(const Object &o) {
 } // namespace
 
 Leaf::Leaf(const Object &o)
-    : object(&o), worldFromObject(o.worldFromObject), material(o.hasMaterial ? o.material.get() : kDefaultMaterial),
-      identity(o.worldFromObject->isIdentity()), castsShadows(o.shadows), readsSurfaceCoords(readsSurfaceCoordinates(o)) {}
+    : object(&o), worldFromObject(o.worldFromObject),
+      material(o.hasMaterial ? o.material.get() : SharedValue<Material>::defaultValue()),
+      identity(o.worldFromObject->isIdentity()), castsShadows(o.shadows),
+      readsSurfaceCoords(readsSurfaceCoordinates(o)) {}
 
 // The default clipped query: the full list, filtered.
 void GeoNode::spansIn(const Ray &ray, double lo, double hi, SpanStack &out) const {

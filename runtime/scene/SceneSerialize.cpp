@@ -218,17 +218,11 @@ template <class A> void io(A &a, Affine &m) {
     for (double &x : row) a.f64(x);
 }
 
-// Whether a value is bit for bit its type's default (plain doubles, no padding).
-template <class T> bool isDefault(const T &v) {
-  static const T kDefault{};
-  return std::memcmp(&v, &kDefault, sizeof(T)) == 0;
-}
-
 // Most objects and texture layers have no transform: one byte then, not 24
 // doubles (a field of 10^5 spheres embeds 38 MB less in its executable).
 template <class A> void io(A &a, Transform &t) {
   bool identity = false;
-  if constexpr (!A::reading) identity = isDefault(t);
+  if constexpr (!A::reading) identity = SharedValue<Transform>::isDefaultValue(t);   // bit for bit
   a.flag(identity);
   if (identity) {
     if constexpr (A::reading) t = Transform{};
