@@ -804,31 +804,27 @@ class Bench:
                 t, how = time_to_reach(points, RACE_TARGET_RMSE)
                 return mode, t, how
 
-            # The subdivision ladder goes through time_to_reach in its own
-            # order, like the adaptive one (rows are added in ladder order).
-            modes = dict(jit=reach("uniform", ours("jit")), jit_adaptive=reach("adaptive", ours("jit-adaptive")),
-                         jit_subdiv=reach("subdivision", ours("jit-subdiv")),
-                         exe=reach("uniform", ours("exe")), exe_adaptive=reach("adaptive", ours("exe-adaptive")),
-                         exe_subdiv=reach("subdivision", ours("exe-subdiv")),
-                         povray=reach("uniform", pov_points), povray_adaptive=reach("adaptive", pov_adaptive))
-            entry = race_entry(scene["name"], modes)
-            # The same race without each command's start: imaginc's
-            # times less its command at 1x1 (process start, cached compiled
-            # scene, script, scene and BVH build), POV-Ray's trace time from
-            # its own statistics (its front end's waits overlap its work, so
-            # subtracting its 1x1 command would take too much off).
+            # Each mode's ladder: (mode, its points as whole commands, the
+            # same without the command's start). The same race without
+            # starts: imaginc's times less its command at 1x1 (process start,
+            # cached compiled scene, script, scene and BVH build), POV-Ray's
+            # trace time from its own statistics (its front end's waits
+            # overlap its work, so subtracting its 1x1 command would take too
+            # much off). The subdivision ladder goes through time_to_reach in
+            # its own order, like the adaptive one (rows are added in ladder
+            # order).
             info = self.compile_info.get(scene["name"], {})
             starts = dict(jit=info.get("jit_startup_s"), exe=info.get("exe_startup_s"), povray=pov_start)
-            net_points = dict(
-                jit=("uniform", less_start(ours("jit"), starts["jit"])),
-                jit_adaptive=("adaptive", less_start(ours("jit-adaptive"), starts["jit"])),
-                jit_subdiv=("subdivision", less_start(ours("jit-subdiv"), starts["jit"])),
-                exe=("uniform", less_start(ours("exe"), starts["exe"])),
-                exe_adaptive=("adaptive", less_start(ours("exe-adaptive"), starts["exe"])),
-                exe_subdiv=("subdivision", less_start(ours("exe-subdiv"), starts["exe"])),
-                povray=("uniform", pov_own), povray_adaptive=("adaptive", pov_adaptive_own))
-            net_modes = {k: reach(mode, points) for k, (mode, points) in net_points.items() if k in modes}
-            entry["net"] = race_entry(scene["name"], net_modes)
+            ladders = {}
+            for renderer in ("jit", "exe"):
+                for suffix, mode, rows in (("", "uniform", ""), ("_adaptive", "adaptive", "-adaptive"),
+                                           ("_subdiv", "subdivision", "-subdiv")):
+                    points = ours(renderer + rows)
+                    ladders[renderer + suffix] = (mode, points, less_start(points, starts[renderer]))
+            ladders["povray"] = ("uniform", pov_points, pov_own)
+            ladders["povray_adaptive"] = ("adaptive", pov_adaptive, pov_adaptive_own)
+            entry = race_entry(scene["name"], {k: reach(mode, whole) for k, (mode, whole, _) in ladders.items()})
+            entry["net"] = race_entry(scene["name"], {k: reach(mode, net) for k, (mode, _, net) in ladders.items()})
             entry["starts"] = starts
             self.race.append(entry)
             print("  race %s" % race_line(entry), flush=True)
