@@ -279,4 +279,27 @@ TEST(SceneSerialize, ARepeatedMaterialIsStoredOnce) {
   }
 }
 
+// Damaged data: an object that says it repeats the last material, with none
+// written before it, is refused with a message.
+TEST(SceneSerialize, ARepeatBeforeAnyMaterialIsRejected) {
+  Scene s;
+  Object o = sphereAt(0);
+  Material m;
+  m.diffusion = {0.123456789, 0.5, 0.5};   // its bytes mark where the material starts
+  o.material = m;
+  o.hasMaterial = true;
+  s.objects.push_back(o);
+  std::string bytes = serializeScene(s);
+  char mark[8];
+  std::memcpy(mark, &m.diffusion.x, 8);
+  const size_t at = bytes.find(std::string(mark, 8));
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_EQ(bytes[at - 1], 0);   // the repeat flag, off
+  std::string damaged = bytes.substr(0, at - 1) + std::string(1, '\1') + bytes.substr(at + 18 * 8);
+  Scene back;
+  std::string error;
+  EXPECT_FALSE(deserializeScene(damaged, back, error));
+  EXPECT_NE(error.find("repeats a material before any was written"), std::string::npos) << error;
+}
+
 } // namespace
