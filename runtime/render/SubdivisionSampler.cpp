@@ -33,12 +33,16 @@ struct PointSampler {
   Color operator()(uint32_t X, uint32_t Y, uint64_t &rays) const {
     // The coarsest level the point belongs to sets the cell it may move in.
     const int level = depth - std::min(trailingZeros(X, depth), trailingZeros(Y, depth));
-    const double cell = std::ldexp(1.0, -level);
+    const double cell = 1.0 / double(1u << level);   // exact, and no call (ldexp is one)
     PixelSampler ps;
     ps.seed = seed;
     ps.px = X;
     ps.py = Y;
-    Sample2 j = ps.get(PixelSampler::kPixelPair, 0);
+    // One sample a point: its jitter is a uniform random offset, two 32-bit
+    // halves of one hash of the point (the first sample of a scrambled
+    // Sobol' stream is that too, at four times the hashing).
+    const uint64_t h = hashCombine(mix64(seed), (uint64_t(Y) << 32) | X);
+    const Sample2 j{double(uint32_t(h >> 32)) * 0x1p-32, double(uint32_t(h)) * 0x1p-32};
     const double fx = X * scale + (j.x - 0.5) * cell * kSubdivisionJitter;
     const double fy = Y * scale + (j.y - 0.5) * cell * kSubdivisionJitter;
     Sample2 lens = camera.hasDepthOfField() ? ps.get(PixelSampler::kLensPair, 0) : Sample2{0.5, 0.5};

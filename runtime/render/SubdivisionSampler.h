@@ -26,7 +26,9 @@
 // thread count and a crop (`--tile`) equals that region of the whole picture.
 // Its lens and light samples are the first sample of an Owen-scrambled Sobol'
 // stream keyed by the point (PixelSampler), hence decorrelated between points.
-// Each point is jittered inside the cell of the coarsest level it belongs to,
+// Each point is jittered, by a hash of the point (one sample a point needs no
+// stratification, and the stream's seeds cost four times the hashing: 7-8% of
+// a textures render), inside the cell of the coarsest level it belongs to,
 // over a span of kSubdivisionJitter of that cell's side, so that regular
 // patterns finer than the grid turn into noise instead of moire. On
 // bench/scenes/csg_100.img (640x480, depth 2, threshold 0.2) a jitter of 0.25

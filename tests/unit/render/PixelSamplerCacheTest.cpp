@@ -1,4 +1,4 @@
-// PixelSampler keeps the pixel and lens pairs' scramble seeds between the
+// PixelSampler keeps the pairs' scramble seeds between the
 // samples of one pixel. The cache must never change a sample: every draw,
 // whatever the order of pixels, pairs, seeds and indices, equals the sample
 // computed from scratch.
@@ -21,8 +21,12 @@ Sample2 fromScratch(uint64_t seed, uint32_t px, uint32_t py, uint32_t pair, uint
 TEST(PixelSamplerCache, EveryDrawEqualsTheUncachedSample) {
   std::mt19937 rng(7);
   PixelSampler s;
-  const uint32_t pairs[] = {PixelSampler::kPixelPair, PixelSampler::kLensPair, PixelSampler::lightPair(0, 0),
-                            PixelSampler::lightPair(2, 1)};
+  // Light pairs that share a cache slot ((light + bounce) mod 4) as well as
+  // pairs of their own.
+  const uint32_t pairs[] = {PixelSampler::kPixelPair,     PixelSampler::kLensPair,
+                            PixelSampler::lightPair(0, 0), PixelSampler::lightPair(2, 1),
+                            PixelSampler::lightPair(0, 3), PixelSampler::lightPair(1, 2),
+                            PixelSampler::lightPair(0, 4), PixelSampler::lightPair(7, 9)};
   int checked = 0;
   for (int step = 0; step < 20000; ++step) {
     // Mostly the same pixel (the cached case), sometimes a new pixel, a new
@@ -33,7 +37,7 @@ TEST(PixelSamplerCache, EveryDrawEqualsTheUncachedSample) {
     case 2: s.seed = rng() % 3; break;
     default: break;
     }
-    uint32_t pair = pairs[rng() % 4], index = rng() % 256;
+    uint32_t pair = pairs[rng() % 8], index = rng() % 256;
     Sample2 got = s.get(pair, index), want = fromScratch(s.seed, s.px, s.py, pair, index);
     ASSERT_EQ(got.x, want.x) << "step " << step;
     ASSERT_EQ(got.y, want.y) << "step " << step;
