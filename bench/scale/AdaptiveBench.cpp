@@ -220,7 +220,7 @@ bool subdivisionStudy(const Scene &scene, const RenderOptions &base, const Image
 
 int main(int argc, char **argv) {
   std::string scenePath = IMAGIN_SOURCE_DIR "/bench/scenes/soft_dof_fog.img";
-  int width = 160, height = 120, refSpp = 1024, threads = 0, sppMin = 8;
+  int width = 160, height = 120, refSpp = 1024, threads = 0, sppMin = RenderOptions().sppMin;   // imaginc's default
   bool quick = false, firstRound = false, subdivision = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];

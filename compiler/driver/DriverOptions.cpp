@@ -51,7 +51,7 @@ Rendering options (--jit, and the compiled executable):
   --spp-max N       adaptive sampling: up to N samples per pixel, more only
                     where the estimated error is above --error (--spp ignored)
   --spp-min N       adaptive sampling's first round: N samples in every pixel
-                    before any decision, a power of two >= 2 (default 8)
+                    before any decision, a power of two >= 2 (default 2)
   --error E         adaptive sampling's error target (default 0.01)
   --aa-depth D      antialiasing by subdivision instead: pixel corners shared,
                     a square split in four while its corners differ by more

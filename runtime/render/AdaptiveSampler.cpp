@@ -37,7 +37,7 @@ uint32_t adaptiveBlock(uint32_t count) {
   // Below 8 (a small first round) a pixel doubles: its second estimate B is
   // then as good as A, and it catches up with the default schedule at 8.
   uint32_t low = count & (~count + 1);
-  if (count < uint32_t(kAdaptiveFirstRound)) return low;
+  if (count < uint32_t(kAdaptiveQuarterFrom)) return low;
   uint32_t quarter = 1;
   while (quarter * 2 <= count / 4) quarter *= 2;   // the largest power of two <= count / 4
   return std::max<uint32_t>(1, std::min(low, quarter));
@@ -175,12 +175,12 @@ void renderAdaptive(const CameraModel &camera, const Integrator &integrator, con
     // After round 0 only, the contrast with the neighbours stands in for
     // the samples a pixel has not yet taken (adaptiveEdgeError); later its
     // own halves decide, so a real edge does not force sppMax.
-    // A first round of 8 or more samples (the default) has halves of 4 that
+    // A first round of 8 or more samples has halves of 4 that
     // straddle an edge well enough on their own; there the contrast term
     // only chased noise between neighbours: on soft_dof_fog it raised the
     // time to uniform 64's RMSE from 0.43-0.49 to 0.55 of uniform's.
     std::vector<float> edge;
-    if (round == 0 && firstRound < kAdaptiveFirstRound) {
+    if (round == 0 && firstRound < kAdaptiveQuarterFrom) {
       std::vector<Color> mean(pixels);
       for (size_t p = 0; p < pixels; ++p) mean[p] = sum[p] / double(count[p]);
       edge = adaptiveEdgeError(mean, width, height, firstRound);

@@ -2,7 +2,7 @@
 // estimated error is above E and stops where it is below.
 //
 // The estimate. A pixel's samples are taken in rounds: round 0 takes samples
-// 0 … n0-1 (n0 = min(--spp-min, N), a power of two >= 2, 8 by default); a
+// 0 … n0-1 (n0 = min(--spp-min, N), a power of two >= 2, 2 by default); a
 // later round adds the block count … count+b-1 with b = adaptiveBlock(count),
 // the largest power of two dividing count, at most count/4 from 8 on and
 // count itself below 8 (counts run 8, 10, 12, 14, 16, 20, 24, 28, 32, 40, …,
@@ -30,10 +30,10 @@
 // scene (bench/scale/adaptive_bench), a relative error (eps = 0.1 or 0.3)
 // chased the darker pixels and took 20% more time for the same RMSE.
 //
-// The edge estimate (round 0 only, and only for a first round below the
-// default 8: from 8 samples the halves see an edge themselves, and on the
+// The edge estimate (round 0 only, and only for a first round below 8: from
+// 8 samples the halves see an edge themselves, and on the
 // soft-shadow/depth-of-field/fog bench scene the term made adaptive sampling
-// reach uniform 64's RMSE in 0.55 of its time instead of 0.43-0.49). A small first round often misses an
+// from 8 reach uniform 64's RMSE in 0.55 of its time instead of 0.43-0.49). A small first round often misses an
 // edge: with 2 samples, one in each half of the pixel, an edge cutting off a
 // quarter of it is missed half the time, and e is then 0. The neighbours see
 // it: an edge between two pixels lies in one of them. After round 0 a pixel
@@ -51,6 +51,20 @@
 // squared error (7133 of them more than 0.05 off at E = 0.04); with it 1-35%
 // (53 at E = 0.01), and RMSE 0.01 took 2.3 samples a pixel instead of 2.9
 // (uniform: 4.3).
+//
+// The first round. The default is 2 samples (it was 8). Measured with
+// adaptive_bench --first-round (--spp-max 64, E from 0.04 to 0.005; samples a
+// pixel for the same RMSE, interpolated between E's): textures (320x240)
+// 5.1 against 9.3 at RMSE 0.0042; glass_mirrors (320x240) 8.8 against 11.6 at
+// 0.0058; whitted (640x480) reaches 0.01 with 2.3 from 2, where 8 cannot take
+// fewer than 8; csg_100 (320x240) 13.4 against
+// 13.6 at 0.0073 and 24 against 23 at 0.0044, the one scene where 8 is as
+// good. On soft_dof_fog (160x120, --spp-max 128) uniform 64's RMSE takes 22.5
+// samples a pixel from 2, 23.1 from 4 and 24.6 from 8. Pixels stopped while
+// more than 0.05 off were fewer from 2 at every E: the edge estimate sees
+// what the two samples missed. A scene whose error is in rare bright samples
+// a small first round can miss (sparks of light through a small opening)
+// wants a larger --spp-min.
 //
 // The decision. After each round the estimates are pooled over the 3x3
 // window around each pixel (their mean): a pixel takes another round while
@@ -82,7 +96,12 @@ struct AdaptiveResult {
   int rounds = 0;
 };
 
-constexpr int kAdaptiveFirstRound = 8;
+// The default first round (RenderOptions::sppMin).
+constexpr int kAdaptiveDefaultFirstRound = 2;
+// From this count on a round adds at most a quarter of the samples so far;
+// below, a pixel doubles (adaptiveBlock), and a first round below it gets the
+// edge estimate.
+constexpr int kAdaptiveQuarterFrom = 8;
 constexpr double kErrorFloor = 1.0;
 
 // The error estimate of one pixel from the means of its two halves.

@@ -33,9 +33,9 @@ struct RenderOptions {
   int sppMax = 0;
   double adaptiveError = 0.01;
   // Adaptive sampling's first round (`--spp-min`): the samples every pixel
-  // takes before any decision, a power of two >= 2 (kAdaptiveFirstRound, 8,
-  // by default; min(sppMin, sppMax) when sppMax is smaller).
-  int sppMin = 8;
+  // takes before any decision, a power of two >= 2 (kAdaptiveDefaultFirstRound,
+  // 2, by default; min(sppMin, sppMax) when sppMax is smaller).
+  int sppMin = 2;
   // Antialiasing by recursive subdivision (SubdivisionSampler.h) when aaDepth
   // > 0: pixel corners shared between pixels, a square split in four while its
   // corners differ by more than aaThreshold, down to aaDepth levels; `spp`

@@ -28,7 +28,7 @@ TEST(AdaptiveError, HalfTheDifferenceOfTheHalvesOverTheFloor) {
 }
 
 TEST(AdaptiveBlock, AlignedBlocksOfAQuarterOfTheCountAtMost) {
-  uint32_t n = kAdaptiveFirstRound;
+  uint32_t n = kAdaptiveQuarterFrom;
   std::vector<uint32_t> counts{n};
   while (n < 256) counts.push_back(n += adaptiveBlock(n));
   EXPECT_EQ(counts, (std::vector<uint32_t>{8, 10, 12, 14, 16, 20, 24, 28, 32, 40, 48, 56, 64, 80, 96, 112, 128,
@@ -38,7 +38,7 @@ TEST(AdaptiveBlock, AlignedBlocksOfAQuarterOfTheCountAtMost) {
     EXPECT_EQ(c % b, 0u) << c;           // aligned: a net of its own
     // From the default first round on, at most a quarter of the count;
     // below it (a smaller --spp-min) a pixel may double.
-    EXPECT_LE(b, c >= uint32_t(kAdaptiveFirstRound) ? c / 4 : c) << c;
+    EXPECT_LE(b, c >= uint32_t(kAdaptiveQuarterFrom) ? c / 4 : c) << c;
     EXPECT_EQ(b & (b - 1), 0u) << c;     // a power of two
   }
 }
@@ -81,7 +81,7 @@ TEST(AdaptiveRender, ConstantPicturesStopAfterTheFirstRound) {
   o.adaptiveError = 0.001;
   RenderStats stats;
   Image img = renderScene(s, o, stats);
-  EXPECT_EQ(stats.samplesPerPixel, double(kAdaptiveFirstRound));
+  EXPECT_EQ(stats.samplesPerPixel, double(kAdaptiveDefaultFirstRound));
   for (const Color &p : img.pixels) EXPECT_EQ(p, (Color{0.2, 0.4, 0.6}));
 }
 
@@ -106,7 +106,7 @@ TEST(AdaptiveRender, SpendsWhereTheErrorIsAndMatchesUniformSampling) {
   Image fine = renderScene(scene, o, tight);
   // A lower target takes more samples and lands nearer the reference.
   EXPECT_GT(tight.samplesPerPixel, loose.samplesPerPixel);
-  EXPECT_GE(loose.samplesPerPixel, double(kAdaptiveFirstRound));
+  EXPECT_GE(loose.samplesPerPixel, double(kAdaptiveDefaultFirstRound));
   EXPECT_LE(tight.samplesPerPixel, 128.0);
   EXPECT_LT(rmse(fine, reference), rmse(coarse, reference));
   // And the adaptive picture is as good as uniform sampling at the same mean cost.

@@ -22,9 +22,10 @@ TEST(FirstRound, PowersOfTwoFromTwo) {
 TEST(FirstRound, IsTheSmallerOfSppMinAndSppMax) {
   RenderOptions o;
   o.sppMax = 64;
-  EXPECT_EQ(adaptiveFirstRound(o), uint32_t(kAdaptiveFirstRound));   // the default is unchanged
-  o.sppMin = 2;
-  EXPECT_EQ(adaptiveFirstRound(o), 2u);
+  EXPECT_EQ(adaptiveFirstRound(o), uint32_t(kAdaptiveDefaultFirstRound));
+  EXPECT_EQ(kAdaptiveDefaultFirstRound, 2);
+  o.sppMin = 8;
+  EXPECT_EQ(adaptiveFirstRound(o), 8u);
   o.sppMax = 5;
   o.sppMin = 8;
   EXPECT_EQ(adaptiveFirstRound(o), 5u);

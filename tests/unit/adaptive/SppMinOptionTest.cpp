@@ -22,9 +22,9 @@ bool parse(std::vector<const char *> words, RenderArgs &args, std::string &error
 TEST(SppMinOption, LandsInTheRenderOptions) {
   RenderArgs a;
   std::string error;
-  EXPECT_EQ(a.render.sppMin, kAdaptiveFirstRound);
-  ASSERT_TRUE(parse({"--spp-min", "2", "--spp-max", "64", "--error", "0.02"}, a, error)) << error;
-  EXPECT_EQ(a.render.sppMin, 2);
+  EXPECT_EQ(a.render.sppMin, kAdaptiveDefaultFirstRound);
+  ASSERT_TRUE(parse({"--spp-min", "4", "--spp-max", "64", "--error", "0.02"}, a, error)) << error;
+  EXPECT_EQ(a.render.sppMin, 4);
   EXPECT_EQ(a.render.sppMax, 64);
   EXPECT_EQ(a.render.adaptiveError, 0.02);
   RenderArgs b;
