@@ -61,43 +61,52 @@ inline unsigned char paeth(int a, int b, int c) {
 }
 
 // Applies PNG filter `type` (0 none, 1 sub, 2 up, 3 average, 4 Paeth) to
-// `cur` with `prev` the row above (all zero for the first row).
+// `cur` with `prev` the row above (all zero for the first row). The first
+// pixel's bytes, which have no left neighbour, are done apart, so that the
+// loops over the rest have no test in them.
 void applyFilter(int type, const unsigned char *cur, const unsigned char *prev, size_t n, int bpp,
                  unsigned char *out) {
+  const size_t head = std::min(n, size_t(bpp));
   switch (type) {
   case 0: std::memcpy(out, cur, n); break;
   case 1:
-    for (size_t i = 0; i < n; ++i) out[i] = (unsigned char)(cur[i] - (i >= size_t(bpp) ? cur[i - bpp] : 0));
+    std::memcpy(out, cur, head);
+    for (size_t i = head; i < n; ++i) out[i] = (unsigned char)(cur[i] - cur[i - bpp]);
     break;
   case 2:
     for (size_t i = 0; i < n; ++i) out[i] = (unsigned char)(cur[i] - prev[i]);
     break;
   case 3:
-    for (size_t i = 0; i < n; ++i) {
-      int left = i >= size_t(bpp) ? cur[i - bpp] : 0;
-      out[i] = (unsigned char)(cur[i] - ((left + prev[i]) >> 1));
-    }
+    for (size_t i = 0; i < head; ++i) out[i] = (unsigned char)(cur[i] - (prev[i] >> 1));
+    for (size_t i = head; i < n; ++i) out[i] = (unsigned char)(cur[i] - ((cur[i - bpp] + prev[i]) >> 1));
     break;
   default:
-    for (size_t i = 0; i < n; ++i) {
-      int left = i >= size_t(bpp) ? cur[i - bpp] : 0, upLeft = i >= size_t(bpp) ? prev[i - bpp] : 0;
-      out[i] = (unsigned char)(cur[i] - paeth(left, prev[i], upLeft));
-    }
+    // Paeth with no left neighbour predicts the byte above.
+    for (size_t i = 0; i < head; ++i) out[i] = (unsigned char)(cur[i] - prev[i]);
+    for (size_t i = head; i < n; ++i) out[i] = (unsigned char)(cur[i] - paeth(cur[i - bpp], prev[i], prev[i - bpp]));
     break;
   }
 }
 
 // The filter the PNG specification recommends choosing per row (§12.8): the
-// one whose output, read as signed bytes, has the smallest sum of magnitudes.
-int chooseFilter(const unsigned char *cur, const unsigned char *prev, size_t n, int bpp, unsigned char *scratch) {
+// one whose output, read as signed bytes, has the smallest sum of magnitudes
+// (the first such in the order 0-4). Its output is left in `out`; `scratch`
+// takes the others.
+int chooseFilter(const unsigned char *cur, const unsigned char *prev, size_t n, int bpp, unsigned char *out,
+                 unsigned char *scratch) {
   int best = 0;
   uint64_t bestSum = UINT64_MAX;
+  unsigned char *trial = scratch, *kept = out;
   for (int type = 0; type < 5; ++type) {
-    applyFilter(type, cur, prev, n, bpp, scratch);
+    applyFilter(type, cur, prev, n, bpp, trial);
     uint64_t sum = 0;
-    for (size_t i = 0; i < n; ++i) sum += uint64_t(std::abs(int(int8_t(scratch[i]))));
-    if (sum < bestSum) bestSum = sum, best = type;
+    for (size_t i = 0; i < n; ++i) sum += uint64_t(std::abs(int(int8_t(trial[i]))));
+    if (sum < bestSum) {
+      bestSum = sum, best = type;
+      std::swap(trial, kept);
+    }
   }
+  if (kept != out) std::memcpy(out, kept, n);
   return best;
 }
 
@@ -129,10 +138,8 @@ void encodeStrip(const Image &image, int bits, int y0, int y1, bool last, Deflat
   unsigned char *o = raw.data();
   for (int y = y0; y < y1; ++y) {
     quantizePngRow(image, y, bits, cur.data());
-    int type = chooseFilter(cur.data(), prev.data(), rowBytes, bpp, scratch.data());
-    *o++ = (unsigned char)type;
-    applyFilter(type, cur.data(), prev.data(), rowBytes, bpp, o);
-    o += rowBytes;
+    *o = (unsigned char)chooseFilter(cur.data(), prev.data(), rowBytes, bpp, o + 1, scratch.data());
+    o += 1 + rowBytes;
     std::swap(prev, cur);
   }
   strip.rawBytes = raw.size();
