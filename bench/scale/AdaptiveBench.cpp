@@ -3,8 +3,10 @@
 // RMSE against a converged reference of
 //  - uniform sampling at 4 … 64 spp (--spp N), and
 //  - adaptive sampling (--spp-max N --error E) over a ladder of E,
-// then the cheapest adaptive run whose RMSE is at most that of uniform 64 spp
-// (E bisected near the crossing, so the answer is not a ladder step off), and its time as a fraction of uniform 64's (target: at most 0.5).
+// then the adaptive run with the fewest samples a pixel whose RMSE is at most that of uniform 64 spp
+// (E bisected near the crossing, so the answer is not a ladder step off), and its time as a fraction of uniform 64's (target: at most 0.5);
+// then those two runs timed again alternately (best of 5 each), since the
+// machine's speed drifts between runs minutes apart.
 //
 // Time is the process CPU time of the render (all threads; the machine may be
 // shared, and CPU time is what a render costs whatever else runs), the best of
@@ -295,6 +297,8 @@ int main(int argc, char **argv) {
   }
   Run best;
   std::string bestName;
+  RenderOptions bestOptions, uniform64Options = base;
+  uniform64Options.spp = 64;
   auto adaptiveRun = [&](int sppMax, double e, Run &run) {
     RenderOptions o = base;
     o.sppMax = sppMax;
@@ -303,9 +307,12 @@ int main(int argc, char **argv) {
     char name[64];
     std::snprintf(name, sizeof name, "adaptive --spp-max %d --error %.5g", sppMax, e);
     std::printf("%-28s %9.1f %9.3f %9.3f %10.6f\n", name, run.spp, run.cpu, run.wall, run.rmse);
-    if (run.rmse <= uniform64.rmse && (bestName.empty() || run.cpu < best.cpu)) {
+    // The run with the fewest samples a pixel (deterministic, unlike its
+    // time) is the one timed against uniform 64 below.
+    if (run.rmse <= uniform64.rmse && (bestName.empty() || run.spp < best.spp)) {
       best = run;
       bestName = name;
+      bestOptions = o;
     }
     return true;
   };
@@ -333,8 +340,22 @@ int main(int argc, char **argv) {
     std::printf("no adaptive run reached the RMSE of uniform 64 spp (%.6f)\n", uniform64.rmse);
     return 0;
   }
-  std::printf("uniform 64 spp: RMSE %.6f in %.3f s CPU; cheapest adaptive run at or below it: %s, RMSE %.6f in "
+  std::printf("uniform 64 spp: RMSE %.6f in %.3f s CPU; the adaptive run at or below it with the fewest samples: %s, RMSE %.6f in "
               "%.3f s CPU: %.2f of the time (target <= 0.5)\n",
               uniform64.rmse, uniform64.cpu, bestName.c_str(), best.rmse, best.cpu, best.cpu / uniform64.cpu);
+  // The two runs above were timed minutes apart, and this machine's speed
+  // drifts by up to 1.5x over minutes: time them again, alternately, so that
+  // both see the same machine, and take each one's best.
+  Run u, a;
+  double uBest = 1e300, aBest = 1e300;
+  for (int k = 0; k < 5; ++k) {
+    if (!renderRun(scene, uniform64Options, nullptr, img, u, 1) || !renderRun(scene, bestOptions, nullptr, img, a, 1))
+      return 1;
+    uBest = std::min(uBest, u.cpu);
+    aBest = std::min(aBest, a.cpu);
+  }
+  std::printf("the same two runs timed alternately, best of 5 each: uniform 64 spp %.3f s CPU, %s %.3f s CPU: "
+              "%.2f of the time\n",
+              uBest, bestName.c_str(), aBest, aBest / uBest);
   return 0;
 }
