@@ -16,6 +16,8 @@ namespace {
 // same seed (they are never mixed in one picture, but a user comparing the
 // two modes should not see the same noise).
 constexpr uint64_t kSubdivisionStream = 0x5ab0d1f1de5a3b1eull;
+// The jitter's tag (PointSampler).
+constexpr uint64_t kJitterTag = 0x71773e5b0c6a9d2full;
 
 int trailingZeros(uint32_t v, int cap) {
   if (v == 0) return cap;
@@ -40,8 +42,10 @@ struct PointSampler {
     ps.py = Y;
     // One sample a point: its jitter is a uniform random offset, two 32-bit
     // halves of one hash of the point (the first sample of a scrambled
-    // Sobol' stream is that too, at four times the hashing).
-    const uint64_t h = hashCombine(mix64(seed), (uint64_t(Y) << 32) | X);
+    // Sobol' stream is that too, at four times the hashing). Its own tag
+    // keeps it apart from the chain that seeds the point's lens and light
+    // streams, whose first step is the same (seed, point) hash.
+    const uint64_t h = hashCombine(hashCombine(mix64(seed), (uint64_t(Y) << 32) | X), kJitterTag);
     const Sample2 j{double(uint32_t(h >> 32)) * 0x1p-32, double(uint32_t(h)) * 0x1p-32};
     const double fx = X * scale + (j.x - 0.5) * cell * kSubdivisionJitter;
     const double fy = Y * scale + (j.y - 0.5) * cell * kSubdivisionJitter;

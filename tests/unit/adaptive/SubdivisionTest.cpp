@@ -63,14 +63,24 @@ TEST(SubdivisionRender, SplitsAlongEdgesOnlyAndConvergesWithDepth) {
   Image reference = renderScene(scene, o, refStats);
 
   o.spp = 1;
-  o.seed = 0;
   o.aaThreshold = 0.05;
   double previous = 1e300, previousSamples = 0;
+  // The error of one picture rests on a few edge pixels and their jitter:
+  // from one depth to the next it can rise by chance (seed 0 at depths 2 and
+  // 3: 0.117 then 0.143, with one jitter hash). Its mean over seeds falls.
+  constexpr int kSeeds = 8;
   for (int depth = 1; depth <= 4; ++depth) {
     o.aaDepth = depth;
+    double se = 0;
+    for (int seed = 1; seed < kSeeds; ++seed) {
+      o.seed = uint64_t(seed);
+      RenderStats stats;
+      se += squaredDisplayedError(renderScene(scene, o, stats), reference) / kSeeds;
+    }
+    o.seed = 0;
     RenderStats stats;
     Image img = renderScene(scene, o, stats);
-    const double se = squaredDisplayedError(img, reference);
+    se += squaredDisplayedError(img, reference) / kSeeds;
     // Deeper: more samples, closer to the reference.
     EXPECT_GT(stats.samplesPerPixel, previousSamples) << depth;
     EXPECT_LT(se, previous) << depth;
