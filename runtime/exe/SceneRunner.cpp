@@ -9,8 +9,11 @@
 #define IMAGIN_HAVE_SCENE_SERIALIZE 1
 #endif
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -165,10 +168,15 @@ bool buildCompiledScene(const ImgCompiledScene &compiled, const SceneRunSettings
 int runCompiledScene(const ImgCompiledScene &compiled, const SceneRunSettings &settings) {
   if (settings.frames > 0) return renderFrames(compiled, settings);
   if (settings.tile) return renderTile(compiled, settings);
+  // IMAGINC_TIMING: the still's phases on the diagnostics stream, as
+  // renderFrames prints an animation's.
+  const bool timing = std::getenv("IMAGINC_TIMING") != nullptr;
+  const auto start = std::chrono::steady_clock::now();
   // A prebuilt scene is rendered where it is: copying 10,000 objects costs
   // tens of milliseconds, a visible part of the JIT's time to first pixel.
   Scene built;
   if (!settings.prebuilt && !buildCompiledScene(compiled, settings, built)) return 1;
+  const auto sceneReady = std::chrono::steady_clock::now();
   const Scene &scene = settings.prebuilt ? *settings.prebuilt : built;
   RenderOptions options = settings.render;
   options.shaders = compiled.shaders;
@@ -179,9 +187,21 @@ int runCompiledScene(const ImgCompiledScene &compiled, const SceneRunSettings &s
   // The variant the module names (ImgCompiledScene::tracer): render() would
   // link every variant into the executable.
   if (!compiled.tracer) error = "the compiled scene names no tracer variant";
-  if (!compiled.tracer || !renderWith(*compiled.tracer, scene, options, error, nullptr, warn)) {
+  RenderStats stats;
+  if (!compiled.tracer || !renderWith(*compiled.tracer, scene, options, error, timing ? &stats : nullptr, warn)) {
     report(compiled, settings, 0, "error", error);
     return 1;
+  }
+  if (timing) {
+    using Ms = std::chrono::duration<double, std::milli>;
+    const double sceneMs = Ms(sceneReady - start).count();
+    const double renderMs = Ms(std::chrono::steady_clock::now() - sceneReady).count();
+    const double geometryMs = stats.buildSeconds * 1e3, traceMs = stats.renderSeconds * 1e3;
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(2) << "imaginc: still: scene " << sceneMs << " ms"
+         << (settings.prebuilt ? " (built before)" : "") << ", geometry " << geometryMs << " ms, trace " << traceMs
+         << " ms, output " << std::max(0.0, renderMs - geometryMs - traceMs) << " ms\n";
+    diagStream(settings) << line.str();
   }
   return 0;
 }
