@@ -96,8 +96,6 @@ struct AdaptiveResult {
   int rounds = 0;
 };
 
-// The default first round (RenderOptions::sppMin).
-constexpr int kAdaptiveDefaultFirstRound = 2;
 // From this count on a round adds at most a quarter of the samples so far;
 // below, a pixel doubles (adaptiveBlock), and a first round below it gets the
 // edge estimate.

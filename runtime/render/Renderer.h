@@ -15,6 +15,9 @@ namespace imagin {
 
 struct FrameObjects;   // SceneGeometry.h
 
+// Adaptive sampling's default first round (AdaptiveSampler.h says why 2).
+constexpr int kAdaptiveDefaultFirstRound = 2;
+
 struct RenderOptions {
   int width = 640, height = 480;
   int spp = 1;                 // samples per pixel
@@ -33,9 +36,9 @@ struct RenderOptions {
   int sppMax = 0;
   double adaptiveError = 0.01;
   // Adaptive sampling's first round (`--spp-min`): the samples every pixel
-  // takes before any decision, a power of two >= 2 (kAdaptiveDefaultFirstRound,
-  // 2, by default; min(sppMin, sppMax) when sppMax is smaller).
-  int sppMin = 2;
+  // takes before any decision, a power of two >= 2 (by default
+  // kAdaptiveDefaultFirstRound; min(sppMin, sppMax) when sppMax is smaller).
+  int sppMin = kAdaptiveDefaultFirstRound;
   // Antialiasing by recursive subdivision (SubdivisionSampler.h) when aaDepth
   // > 0: pixel corners shared between pixels, a square split in four while its
   // corners differ by more than aaThreshold, down to aaDepth levels; `spp`
