@@ -154,6 +154,26 @@ def parse_stats(text):
     return stats
 
 
+# The compiler's stages as imaginc --stats names them (docs/guide.md), in the
+# order a --jit run goes through them: a run from the scene cache has the
+# front end and the cache load, one that compiles also the back end's.
+COMPILE_STAGES = ("parse", "lower", "evaluate", "scene_cache_load", "load_back_end", "prepare", "emit",
+                  "module_cache_lookup", "optimise", "codegen")
+
+
+def run_figures(stats):
+    """The per-run figures of a run's --stats lines (parse_stats): render,
+    BVH build, rays and rays per second, the compile stages it went through
+    (compile_s their sum; None when it printed none: an executable), and the
+    mean samples a pixel."""
+    stages = [stats[k] for k in COMPILE_STAGES if k in stats]
+    return dict(render_s=stats.get("render"), bvh_s=stats.get("bvh_build"), rays=stats.get("rays"),
+                rays_per_s=stats.get("rays_per_second"), parse_s=stats.get("parse"),
+                evaluate_s=stats.get("evaluate"), optimise_s=stats.get("optimise"),
+                codegen_s=stats.get("codegen"), compile_s=sum(stages) if stages else None,
+                mean_spp=stats.get("samples_per_pixel"))
+
+
 def stat_lookup(stats, *keys):
     """The first stat whose name contains one of keys (in order)."""
     for key in keys:
@@ -444,13 +464,13 @@ class Bench:
         a = ["--size", "%dx%d" % (w, h), "--spp", str(spp), "--seed", str(seed), "--quiet"]
         if self.args.threads:
             a += ["--threads", str(self.args.threads)]
+        if self.tools.stats_flag:
+            a.append(self.tools.stats_flag)
         return a
 
     def jit_cmd(self, scene, out, spp, seed, size=None, extra=()):
         cmd = [self.tools.imaginc, "--jit", scene["path"], "-o", out]
         cmd += scene["compile_args"] + scene["render_args"] + self.render_common(spp, seed, size)
-        if self.tools.stats_flag:
-            cmd.append(self.tools.stats_flag)
         return cmd + list(extra)
 
     def product(self, run, what):
@@ -483,6 +503,42 @@ class Bench:
 
     def add_row(self, **row):
         self.rows.append(row)
+        return row
+
+    def check_figures(self):
+        """With --stats, every imaginc run must have printed its render time,
+        BVH build and rays per second: a run without them is a failure (the
+        smoke run in the test command then catches a report that changed)."""
+        if not self.tools.stats_flag:
+            return
+        for r in self.rows:
+            if r["mode"].startswith("povray"):
+                continue
+            missing = [k for k in ("render_s", "bvh_s", "rays_per_s") if r.get(k) is None]
+            if r.get("render_estimated"):
+                missing.append("render_s (estimated)")
+            if missing:
+                self.failures.append("%s %s: no %s in the run's %s lines" % (
+                    r["scene"], r["mode"], ", ".join(missing), self.tools.stats_flag))
+
+    @staticmethod
+    def compile_of(mode, info, fig):
+        """A row's compile time: the stages the run printed (a --jit run from
+        the scene cache: the front end and the cache load), or for an
+        executable those of the AOT compile that made it (its link included),
+        or failing both the whole compile command."""
+        if fig["compile_s"] is not None:
+            return fig["compile_s"]
+        if mode.startswith("exe"):
+            stages = [info["aot_stat_" + k] for k in COMPILE_STAGES + ("link",) if "aot_stat_" + k in info]
+            return sum(stages) if stages else info.get("aot_compile_s")
+        return info.get("jit_compile_s")
+
+    @staticmethod
+    def rate_of(fig, render_s):
+        if fig["rays_per_s"] is not None:
+            return fig["rays_per_s"]
+        return fig["rays"] / render_s if fig["rays"] and render_s else None
 
     # -- compile-time breakdown
 
@@ -541,9 +597,11 @@ class Bench:
         if not self.args.no_exe:
             exe = os.path.join(self.args.out, "exe", scene["name"])
             os.makedirs(os.path.dirname(exe), exist_ok=True)
-            r = run_measured(base + [scene["path"], "-o", exe], timeout=self.args.timeout * 2)
+            stats_flag = [self.tools.stats_flag] if self.tools.stats_flag else []
+            r = run_measured(base + [scene["path"], "-o", exe] + stats_flag, timeout=self.args.timeout * 2)
             if self.product(r, "imaginc (compile) %s" % scene["name"]):
                 info["aot_compile_s"] = r.wall
+                info.update({"aot_stat_" + k: v for k, v in parse_stats(r.stdout + r.stderr).items()})
                 info["aot_rss_mb"] = r.maxrss_kb / 1024.0
                 info["exe"] = exe
                 try:
@@ -591,9 +649,9 @@ class Bench:
                 r = self.timed(cmd, timeout=self.args.timeout)
                 if not self.product(r, "%s %s %d spp" % (mode, name, spp)):
                     continue
-                stats = parse_stats(r.stdout + r.stderr)
+                fig = run_figures(parse_stats(r.stdout + r.stderr))
                 m = compare(self.tools, out, ref, self.failures) or {}
-                render_s = stat_lookup(stats, "render")
+                render_s = fig["render_s"]
                 estimated = False
                 if render_s is None and startup is not None and r.wall - startup > 0.02 * r.wall + 0.005:
                     # Only a difference well above the timing noise means anything.
@@ -607,25 +665,18 @@ class Bench:
                         if mode == "exe" and same is False:
                             self.notes.append("%s at %d spp: the executable's picture differs from --jit's "
                                               "(worst %s/255): issue 3 wants them identical" % (name, spp, d.get("worst")))
-                rays = stat_lookup(stats, "rays")
-                rate = stat_lookup(stats, "rays_per_s", "rays_s")
-                if rate is None and rays and render_s:
-                    rate = rays / render_s
-                self.add_row(scene=name, mode=mode, spp=spp, width=w, height=h,
-                             threads=self.args.threads or os.cpu_count(),
-                             wall_s=r.wall, render_s=render_s, render_estimated=estimated,
-                             compile_s=info.get("aot_compile_s") if mode == "exe" else info.get("jit_compile_s"),
-                             parse_s=stat_lookup(stats, "parse"),
-                             evaluate_s=stat_lookup(stats, "evaluat"),
-                             optimise_s=stat_lookup(stats, "optimi"),
-                             codegen_s=stat_lookup(stats, "codegen", "jit_compile"),
-                             bvh_s=stat_lookup(stats, "bvh", "build"),
-                             rays=rays, rays_per_s=rate, peak_rss_mb=r.maxrss_kb / 1024.0,
-                             rmse=m.get("rmse"), relmse=m.get("relmse"), flip=m.get("flip"),
-                             flip_max=m.get("flip_max"), worst=m.get("worst"), over_k=m.get("over_k"),
-                             same_as_jit=same)
-                print("  %-11s %5d spp  %8.3f s  rmse %-10s flip %s" % (
-                    mode, spp, r.wall, fmt(m.get("rmse")), fmt(m.get("flip"))), flush=True)
+                row = self.add_row(scene=name, mode=mode, spp=spp, width=w, height=h,
+                                   threads=self.args.threads or os.cpu_count(),
+                                   wall_s=r.wall, render_s=render_s, render_estimated=estimated,
+                                   compile_s=self.compile_of(mode, info, fig),
+                                   parse_s=fig["parse_s"], evaluate_s=fig["evaluate_s"],
+                                   optimise_s=fig["optimise_s"], codegen_s=fig["codegen_s"], bvh_s=fig["bvh_s"],
+                                   rays=fig["rays"], rays_per_s=self.rate_of(fig, render_s),
+                                   peak_rss_mb=r.maxrss_kb / 1024.0,
+                                   rmse=m.get("rmse"), relmse=m.get("relmse"), flip=m.get("flip"),
+                                   flip_max=m.get("flip_max"), worst=m.get("worst"), over_k=m.get("over_k"),
+                                   same_as_jit=same)
+                print("  %-11s %5d spp  %s" % (mode, spp, describe_row(row)), flush=True)
         self.run_adaptive(scene, info, ref)
         self.run_subdivision(scene, info, ref)
 
@@ -642,20 +693,25 @@ class Bench:
             return None
         m = compare(self.tools, out, ref, self.failures) or {}
         startup = info.get("exe_startup_s" if exe else "jit_startup_s")
-        render_s = None
-        if startup is not None and r.wall - startup > 0.02 * r.wall + 0.005:
-            render_s = r.wall - startup   # only a difference well above the timing noise
-        return r, m, startup, render_s
+        fig = run_figures(parse_stats(r.stdout + r.stderr))
+        render_s, estimated = fig["render_s"], False
+        if render_s is None and startup is not None and r.wall - startup > 0.02 * r.wall + 0.005:
+            render_s, estimated = r.wall - startup, True   # only a difference well above the timing noise
+        return r, m, fig, render_s, estimated
 
     def add_sampled_row(self, name, mode, done, **rung):
         """The CSV row of one sampled_run (`done`), with the rung's own columns."""
-        r, m, startup, render_s = done
+        r, m, fig, render_s, estimated = done
         w, h = self.args.size
-        self.add_row(scene=name, mode=mode, width=w, height=h, threads=self.args.threads or os.cpu_count(),
-                     wall_s=r.wall, compile_s=startup, render_s=render_s,
-                     render_estimated=render_s is not None, peak_rss_mb=r.maxrss_kb / 1024.0,
-                     rmse=m.get("rmse"), relmse=m.get("relmse"), flip=m.get("flip"),
-                     flip_max=m.get("flip_max"), worst=m.get("worst"), over_k=m.get("over_k"), **rung)
+        info = self.compile_info.get(name, {})
+        return self.add_row(scene=name, mode=mode, width=w, height=h, threads=self.args.threads or os.cpu_count(),
+                            wall_s=r.wall, compile_s=self.compile_of(mode, info, fig), render_s=render_s,
+                            render_estimated=estimated, parse_s=fig["parse_s"], evaluate_s=fig["evaluate_s"],
+                            optimise_s=fig["optimise_s"], codegen_s=fig["codegen_s"], bvh_s=fig["bvh_s"],
+                            rays=fig["rays"], rays_per_s=self.rate_of(fig, render_s),
+                            peak_rss_mb=r.maxrss_kb / 1024.0,
+                            rmse=m.get("rmse"), relmse=m.get("relmse"), flip=m.get("flip"),
+                            flip_max=m.get("flip_max"), worst=m.get("worst"), over_k=m.get("over_k"), **rung)
 
     def run_subdivision(self, scene, info, ref):
         """--jit, and the executable when there is one, over the subdivision
@@ -676,8 +732,7 @@ class Bench:
                 if not done:
                     continue
                 r, m = done[0], done[1]
-                stats = parse_stats(r.stdout + r.stderr)
-                mean_spp = stat_lookup(stats, "samples_per_pixel", "mean_samples", "mean_spp")
+                mean_spp = done[2]["mean_spp"]
                 same = None
                 if not exe:
                     jit_out = out
@@ -690,11 +745,10 @@ class Bench:
                         self.notes.append("%s at %s: the executable's picture differs from --jit's (worst "
                                           "%s/255): issue 3 wants them identical" % (
                                               name, subdivision_label(depth, threshold), d.get("worst")))
-                self.add_sampled_row(name, mode, done, spp=mean_spp, aa_depth=depth, aa_threshold=threshold,
-                                     same_as_jit=same)
-                print("  %-12s %-9s %8.3f s  rmse %-10s flip %s" % (
-                    mode, subdivision_label(depth, threshold), r.wall, fmt(m.get("rmse")),
-                    fmt(m.get("flip"))), flush=True)
+                row = self.add_sampled_row(name, mode, done, spp=mean_spp, aa_depth=depth,
+                                           aa_threshold=threshold, same_as_jit=same)
+                print("  %-12s %-9s %s" % (mode, subdivision_label(depth, threshold), describe_row(row)),
+                      flush=True)
 
     def run_adaptive(self, scene, info, ref):
         """--jit, and the executable when there is one, over the adaptive
@@ -711,10 +765,9 @@ class Bench:
                                         "%s %s E %g" % (mode, name, e))
                 if not done:
                     continue
-                r, m = done[0], done[1]
-                self.add_sampled_row(name, mode, done, spp=ADAPTIVE_SPP_MAX, error_target=e)
-                print("  %-12s E %-7g %8.3f s  rmse %-10s flip %s" % (
-                    mode, e, r.wall, fmt(m.get("rmse")), fmt(m.get("flip"))), flush=True)
+                row = self.add_sampled_row(name, mode, done, spp=ADAPTIVE_SPP_MAX, error_target=e,
+                                           mean_spp=done[2]["mean_spp"])
+                print("  %-12s E %-7g %s" % (mode, e, describe_row(row)), flush=True)
 
     # -- the race against POV-Ray
 
@@ -916,7 +969,7 @@ class Bench:
 
     def write_csv(self):
         path = os.path.join(self.args.out, "bench.csv")
-        fields = ["scene", "mode", "spp", "error_target", "aa_depth", "aa_threshold", "povray_quality", "width", "height", "threads", "wall_s",
+        fields = ["scene", "mode", "spp", "mean_spp", "error_target", "aa_depth", "aa_threshold", "povray_quality", "width", "height", "threads", "wall_s",
                   "compile_s", "render_s", "render_estimated", "parse_s", "evaluate_s", "optimise_s",
                   "codegen_s", "bvh_s", "rays", "rays_per_s", "peak_rss_mb", "rmse", "relmse",
                   "flip", "flip_max", "worst", "over_k", "same_as_jit"]
@@ -986,26 +1039,35 @@ class Bench:
         add = L.append
         add("## Runs")
         add("")
-        add("| scene | mode | spp | size | wall s | render s | rays/s | peak MB | RMSE | relMSE | FLIP |")
-        add("| --- | --- | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+        add("| scene | mode | spp | size | wall s | compile s | BVH s | render s | rays/s | peak MB | RMSE | relMSE | FLIP |")
+        add("| --- | --- | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
         for r in self.rows:
             render = fmt(r.get("render_s"), 3) + ("*" if r.get("render_estimated") else "")
             spp = r["spp"]
             if r["mode"] in ("jit-adaptive", "exe-adaptive"):
                 spp = "%d-%d, E %g" % (ADAPTIVE_SPP_MIN, r["spp"], r["error_target"])
+                if r.get("mean_spp") is not None:
+                    spp += " (%s)" % fmt(r["mean_spp"], 3)
             elif r["mode"] in ("jit-subdiv", "exe-subdiv"):
                 rung = subdivision_label(r["aa_depth"], r["aa_threshold"])
                 spp = rung if r.get("spp") is None else "%s (%s)" % (fmt(r["spp"], 3), rung)
             elif r["mode"] == "povray-adaptive":
                 spp = "+AM2 +R%d +A%g" % (r["povray_quality"], r["error_target"])
-            add("| %s | %s | %s | %dx%d | %s | %s | %s | %s | %s | %s | %s |" % (
-                r["scene"], r["mode"], spp, r["width"], r["height"], fmt(r["wall_s"], 3), render,
+            add("| %s | %s | %s | %dx%d | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                r["scene"], r["mode"], spp, r["width"], r["height"], fmt(r["wall_s"], 3),
+                fmt(r.get("compile_s"), 3), fmt(r.get("bvh_s"), 3), render,
                 fmt_rate(r.get("rays_per_s")), fmt(r.get("peak_rss_mb"), 0), fmt(r.get("rmse")),
                 fmt(r.get("relmse")), fmt(r.get("flip"))))
         add("")
+        if self.tools.stats_flag:
+            add("compile s, BVH s, render s and rays/s are what the run printed (imaginc %s): compile s the "
+                "stages it went through (a --jit rung, which starts from imaginc's scene cache: parse, "
+                "lower, evaluate and the cache load; an executable: the stages of the AOT compile that made "
+                "it, link included, see Compile time); rays/s counts camera, reflected, refracted and shadow "
+                "rays over the render time. Peak MB is the command's peak resident memory; POV-Ray prints no "
+                "such figures." % self.tools.stats_flag)
         add("render s marked * = the command's wall time less that of the same command at 1x1 pixels "
-            "(compiling, evaluating and building the BVH), since imaginc prints no breakdown%s." %
-            (" (it has %s)" % self.tools.stats_flag if self.tools.stats_flag else ""))
+            "(compiling, evaluating and building the BVH), where the run printed no render time.")
         add("")
         add("## Compile time")
         add("")
@@ -1022,6 +1084,25 @@ class Bench:
             "(--no-cache: from scratch), builds the BVH and renders one pixel; cached: the same once "
             "imaginc keeps the compiled scene (its scene cache: no LLVM loaded), which is how every "
             "--jit rung of the ladders starts, and what their render s* subtracts.")
+        staged = [(name, i) for name, i in self.compile_info.items() if "stat_parse" in i]
+        if staged:
+            stages = [("parse", "parse"), ("lower", "lower"), ("evaluate", "evaluate"),
+                      ("load_back_end", "load back end"), ("prepare", "prepare"), ("emit", "emit"),
+                      ("optimise", "optimise"), ("codegen", "codegen")]
+            add("")
+            add("Compile stages, in ms, as imaginc %s prints them: `--jit --no-cache` at 1x1 (from scratch), "
+                "and the AOT compile's back end and link:" % self.tools.stats_flag)
+            add("")
+            add("| scene | %s | AOT optimise | AOT codegen | AOT link |" % " | ".join(label for _, label in stages))
+            add("| --- |%s ---: | ---: | ---: |" % (" ---: |" * len(stages)))
+            ms = lambda v: fmt(v * 1e3 if v is not None else None, 3)
+            for name, i in staged:
+                # An AOT compile served by the module cache neither optimises nor generates code.
+                cached = "aot_stat_module_cache_lookup" in i
+                add("| %s | %s | %s | %s | %s |" % (
+                    name, " | ".join(ms(i.get("stat_" + key)) for key, _ in stages),
+                    "cached" if cached else ms(i.get("aot_stat_optimise")),
+                    "cached" if cached else ms(i.get("aot_stat_codegen")), ms(i.get("aot_stat_link"))))
         if any(r["mode"] == "jit-generic" for r in self.rows):
             add("")
             add("## Specialisation (`--no-specialize`)")
@@ -1040,7 +1121,9 @@ class Bench:
                     {True: "yes", False: "no", None: "-"}[g.get("same_as_jit")]))
             add("")
             add("ratio = generic / specialised: above 1, specialisation pays. Wall times include compiling; "
-                "render times are the wall time less that of the same command at 1x1 pixels.")
+                "render times are %s." % ("the renders' own (imaginc %s)" % self.tools.stats_flag
+                                          if self.tools.stats_flag else
+                                          "the wall time less that of the same command at 1x1 pixels"))
         if self.race:
             add("")
             add("## The race against POV-Ray (time to RMSE %.2f against each one's own reference)" % RACE_TARGET_RMSE)
@@ -1171,6 +1254,15 @@ def fmt(v, digits=4):
     if digits == 0:
         return "%.0f" % v
     return "%.*g" % (digits, v)
+
+
+def describe_row(row):
+    """A run's console line: its time, compile stages, BVH, render, peak
+    memory, rays per second and errors."""
+    return ("%8.3f s  compile %s  bvh %s  render %s%s  peak %s MB  %s rays/s  rmse %s  relmse %s  flip %s" % (
+        row["wall_s"], fmt(row.get("compile_s"), 3), fmt(row.get("bvh_s"), 3), fmt(row.get("render_s"), 3),
+        "*" if row.get("render_estimated") else "", fmt(row.get("peak_rss_mb"), 0),
+        fmt_rate(row.get("rays_per_s")), fmt(row.get("rmse")), fmt(row.get("relmse")), fmt(row.get("flip"))))
 
 
 def fmt_rate(v):
@@ -1371,6 +1463,7 @@ def main(argv=None):
         bench.run_scaling()
     except KeyboardInterrupt:
         bench.notes.append("interrupted")
+    bench.check_figures()
     csv_path = bench.write_csv()
     plots = bench.write_plots()
     elapsed = time.time() - started

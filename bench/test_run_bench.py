@@ -183,6 +183,7 @@ class Subdivision(unittest.TestCase):
             with open(csv_path) as f:
                 header = f.readline().strip().split(",")
                 first = f.readline().strip().split(",")
+        self.assertIn("| scene | mode | spp | size | wall s | compile s | BVH s | render s | rays/s |", text)
         self.assertIn("| csg | exe-subdiv | D3 T0.1 |", text)
         self.assertIn("| csg | jit-subdiv | 1.37 (D2 T0.2) |", text)
         self.assertIn("imaginc subdivision | executable uniform | executable adaptive | executable subdivision", text)
@@ -193,6 +194,23 @@ class Subdivision(unittest.TestCase):
         self.assertIn("for D:T in 1:0.1,2:0.3,2:0.2,2:0.1,3:0.1.", text)
         row = dict(zip(header, first))
         self.assertEqual((row["mode"], row["aa_depth"], row["aa_threshold"], row["spp"]), ("exe-subdiv", "3", "0.1", ""))
+
+
+    def test_a_run_without_its_figures_fails_when_imaginc_has_stats(self):
+        with tempfile.TemporaryDirectory() as out:
+            bench = run_bench.Bench(run_bench.parse_args(["--out", out]), run_bench.Tools(out))
+            bench.tools.stats_flag = "--stats"
+            bench.add_row(scene="a", mode="jit", spp=1, render_s=0.1, bvh_s=0.01, rays_per_s=5e6)
+            bench.add_row(scene="b", mode="exe", spp=1, render_s=0.1, render_estimated=True, bvh_s=None,
+                          rays_per_s=None)
+            bench.add_row(scene="b", mode="povray", spp=1)
+            bench.check_figures()
+            self.assertEqual(len(bench.failures), 1)
+            self.assertIn("b exe: no bvh_s, rays_per_s, render_s (estimated)", bench.failures[0])
+            bench.tools.stats_flag = None
+            bench.failures = []
+            bench.check_figures()
+            self.assertEqual(bench.failures, [])
 
 
 class Repeat(unittest.TestCase):
@@ -246,6 +264,26 @@ class ParseStats(unittest.TestCase):
         self.assertAlmostEqual(stats["rays_s"], 3.5e6)
         self.assertEqual(run_bench.stat_lookup(stats, "bvh", "build"), 0.0003)
         self.assertIsNone(run_bench.stat_lookup(stats, "codegen"))
+
+    def test_reads_the_products_report(self):
+        # The lines of `imaginc --jit --stats` from the scene cache (runtime/exe/StatsReport.h).
+        text = ("imaginc: stats: parse: 5.314 ms\nimaginc: stats: lower: 1.060 ms\n"
+                "imaginc: stats: evaluate: 0.348 ms\nimaginc: stats: scene cache load: 1.230 ms\n"
+                "imaginc: stats: compiled code: from the scene cache (the back end is not loaded)\n"
+                "imaginc: stats: bvh build: 0.167 ms\nimaginc: stats: render: 18.434 ms\n"
+                "imaginc: stats: output: 6.875 ms\nimaginc: stats: samples per pixel: 1.465\n"
+                "imaginc: stats: rays: 193505\nimaginc: stats: rays per second: 10.5 Mrays/s\n"
+                "imaginc: stats: peak memory: 11.6 MB\n")
+        fig = run_bench.run_figures(run_bench.parse_stats(text))
+        self.assertAlmostEqual(fig["render_s"], 0.018434)
+        self.assertAlmostEqual(fig["bvh_s"], 0.000167)
+        self.assertEqual(fig["rays"], 193505)
+        self.assertAlmostEqual(fig["rays_per_s"], 10.5e6)
+        self.assertAlmostEqual(fig["mean_spp"], 1.465)
+        self.assertAlmostEqual(fig["compile_s"], (5.314 + 1.060 + 0.348 + 1.230) / 1e3)
+        self.assertIsNone(fig["optimise_s"])
+        # An executable prints no compile stages.
+        self.assertIsNone(run_bench.run_figures(run_bench.parse_stats("imaginc: stats: render: 2 ms\n"))["compile_s"])
 
     def test_ignores_prose(self):
         self.assertEqual(run_bench.parse_stats("rendering 640x480 at 4 spp\n0.5\n"), {})

@@ -18,7 +18,7 @@
 
 namespace imagin {
 
-#define IMAGINC_BACKEND_API_VERSION 2u
+#define IMAGINC_BACKEND_API_VERSION 3u
 #define IMAGINC_BACKEND_API_SYMBOL "imagin_backend_api"
 
 struct BackendApi {
@@ -28,8 +28,9 @@ struct BackendApi {
   JitCompiledScene *(*jitCompile)(const CompileInput &input, const CodegenOptions &options,
                                   std::string &error, CompileTimings *timings);
   void (*destroyJit)(JitCompiledScene *scene);
+  // compileExecutableTimed(); `timings` may be null.
   bool (*compileExecutable)(const CompileInput &input, const CodegenOptions &options,
-                            const std::string &outputPath, std::string &error);
+                            const std::string &outputPath, std::string &error, CompileTimings *timings);
   bool (*emitLLVM)(const CompileInput &input, const CodegenOptions &options, std::ostream &out,
                    std::string &error);
   // The object file of a JitCompiledScene (objectCode()) into a shared object

@@ -12,7 +12,12 @@ JitCompiledScene *jitCompileRaw(const CompileInput &input, const CodegenOptions 
 
 void destroyJit(JitCompiledScene *scene) { delete scene; }
 
-const BackendApi kApi = {IMAGINC_BACKEND_API_VERSION, jitCompileRaw, destroyJit, compileExecutable, emitLLVM,
+bool compileExecutableRaw(const CompileInput &input, const CodegenOptions &options, const std::string &outputPath,
+                          std::string &error, CompileTimings *timings) {
+  return compileExecutableTimed(input, options, outputPath, error, timings, nullptr);
+}
+
+const BackendApi kApi = {IMAGINC_BACKEND_API_VERSION, jitCompileRaw, destroyJit, compileExecutableRaw, emitLLVM,
                          codegen::linkSharedObject};
 
 } // namespace

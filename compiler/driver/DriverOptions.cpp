@@ -61,6 +61,12 @@ Rendering options (--jit, and the compiled executable):
   --threads N       render threads (default: every core)
   --max-depth N     reflection/refraction depth limit (default 10)
   --quiet           no progress display
+  --stats           print the run's figures on stderr, one a line
+                    ("imaginc: stats: NAME: VALUE"): the compiler's stages
+                    (parse, lower, evaluate, optimise, codegen, ...), then the
+                    render's (BVH build, render, output, samples per pixel,
+                    rays, rays per second, peak memory); also when compiling
+                    an executable (its stages, link included)
 
 Animations and split renders (--jit, and the compiled executable; docs/distributed.md):
   --frames N        render N frames, clock stepping from --clock-from to --clock-to

@@ -11,9 +11,11 @@
 #include "ir/eval/Evaluator.h"
 #include "runtime/abi/ScriptContext.h"
 #include "runtime/exe/SceneRunner.h"
+#include "runtime/exe/StatsReport.h"
 #include "runtime/scene/SceneDump.h"
 #include "runtime/texture/SceneBitmaps.h"
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -94,10 +96,36 @@ std::string defaultOutput(const std::string &scene, const char *extension) {
   return p.filename().string();
 }
 
+double secondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// --stats: the back end's stages (CompileTimings).
+void printCompileStats(const CompileTimings &t, bool linked) {
+  printStatTime(std::cerr, "prepare", t.prepare);
+  printStatTime(std::cerr, "emit", t.emit);
+  if (t.cacheHit) {
+    printStatTime(std::cerr, "module cache lookup", t.cacheLookup);
+    printStatNote(std::cerr, "compiled code", "from the module cache (no optimise, no codegen)");
+  } else {
+    printStatTime(std::cerr, "optimise", t.optimize);
+    printStatTime(std::cerr, "codegen", t.codegen);
+  }
+  if (linked) printStatTime(std::cerr, "link", t.link);
+}
+
 } // namespace
 
 int runPipeline(const DriverOptions &opt, SourceManager &sources, Diagnostics &diags,
                 const JitStep &jit) {
+  // --stats: each stage's time as it ends (StatsReport.h).
+  auto stageStart = std::chrono::steady_clock::now();
+  auto stageEnd = [&](std::string_view name) {
+    auto now = std::chrono::steady_clock::now();
+    if (opt.run.stats) printStatTime(std::cerr, name, std::chrono::duration<double>(now - stageStart).count());
+    stageStart = now;
+  };
+
   // Front end
   ParseOptions parse;
   parse.includeDirs = opt.includeDirs;
@@ -105,6 +133,7 @@ int runPipeline(const DriverOptions &opt, SourceManager &sources, Diagnostics &d
   parse.productIncludeDir = productIncludeDir();
   ast::Program program;
   if (!parseProgram(opt.scene, parse, sources, diags, program)) return 1;
+  stageEnd("parse");
   if (opt.action == Action::EmitAst) {
     printAST(program, sources, std::cout);
     return 0;
@@ -113,6 +142,7 @@ int runPipeline(const DriverOptions &opt, SourceManager &sources, Diagnostics &d
   // Checks and lowering
   ir::Module module;
   if (!lowerProgram(program, sources, diags, LowerOptions{}, module)) return 1;
+  stageEnd("lower");
   if (opt.action == Action::SyntaxOnly) return 0;
   // A clock-dependent scene's per-frame script, which animations run after
   // the first frame (ir/FrameSlice.h): in executables (any run may be an
@@ -160,8 +190,12 @@ int runPipeline(const DriverOptions &opt, SourceManager &sources, Diagnostics &d
     scene = contextBuilder(*ctx).finish();
     // Bitmaps are decoded now, so a bad file is reported at its scene line.
     if (!loadSceneBitmaps(scene, ctxOptions.sink) || diags.hasErrors()) return 1;
+    stageEnd("evaluate");
   }
-  if (opt.action == Action::Eval) return 0;
+  if (opt.action == Action::Eval) {
+    if (opt.run.stats) printPeakMemory(std::cerr);
+    return 0;
+  }
   if (opt.action == Action::EmitScene) {
     dumpScene(scene, std::cout);
     return 0;
@@ -183,6 +217,7 @@ int runPipeline(const DriverOptions &opt, SourceManager &sources, Diagnostics &d
     std::cerr << "imaginc: error: " << error << "\n";
     return 1;
   }
+  stageEnd("load back end");
   if (opt.action == Action::EmitLlvm) {
     if (!api->emitLLVM(input, opt.codegen, std::cout, error)) {
       std::cerr << "imaginc: error: " << error << "\n";
@@ -192,9 +227,14 @@ int runPipeline(const DriverOptions &opt, SourceManager &sources, Diagnostics &d
   }
   std::string exe = opt.run.render.output.empty() ? defaultOutput(opt.scene, "") : opt.run.render.output;
   if (exe == opt.scene) exe += ".out";
-  if (!api->compileExecutable(input, opt.codegen, exe, error)) {
+  CompileTimings timings;
+  if (!api->compileExecutable(input, opt.codegen, exe, error, &timings)) {
     std::cerr << "imaginc: error: " << error << "\n";
     return 1;
+  }
+  if (opt.run.stats) {
+    printCompileStats(timings, true);
+    printPeakMemory(std::cerr);
   }
   return 0;
 }
@@ -212,6 +252,7 @@ int jitRenderNow(const DriverOptions &opt, const CompileInput &input) {
   // LLVM. The key is taken now, before the back end consumes the scene.
   const SceneCache cache = SceneCache::fromEnvironment(opt.codegen.moduleCache);
   std::string key;
+  auto lookupStart = std::chrono::steady_clock::now();
   if (cache.enabled()) {
     key = cache.keyOf(input, opt.codegen,
                       fileIdentity("/proc/self/exe") + "|" + fileIdentity(backendModulePath()));
@@ -221,18 +262,29 @@ int jitRenderNow(const DriverOptions &opt, const CompileInput &input) {
     if (!scene && input.staticScene) scene = &copy.emplace(*input.staticScene);
     if (const ImgCompiledScene *descriptor = cache.load(key, scene)) {
       if (timing) std::cerr << "imaginc: jit: scene cache hit (the back end is not loaded)\n";
+      if (settings.stats) {
+        printStatTime(std::cerr, "scene cache load", secondsSince(lookupStart));
+        printStatNote(std::cerr, "compiled code", "from the scene cache (the back end is not loaded)");
+      }
       settings.prebuilt = scene;
       return runCompiledScene(*descriptor, settings);
     }
   }
 
   std::string error;
+  if (settings.stats) {
+    // Opened apart to be timed (backendJitCompile reports a failure).
+    auto loadStart = std::chrono::steady_clock::now();
+    std::string ignored;
+    if (backend(ignored)) printStatTime(std::cerr, "load back end", secondsSince(loadStart));
+  }
   CompileTimings t;
   auto compiled = backendJitCompile(input, opt.codegen, error, &t);
   if (!compiled) {
     std::cerr << "imaginc: error: " << error << "\n";
     return 1;
   }
+  if (settings.stats) printCompileStats(t, false);
   if (timing)
     std::cerr << "imaginc: jit: prepare " << t.prepare * 1e3 << " ms, emit " << t.emit * 1e3
               << " ms, optimise " << t.optimize * 1e3 << " ms, codegen " << t.codegen * 1e3

@@ -2,6 +2,7 @@
 #include "runtime/exe/FrameRunner.h"
 
 #include "runtime/exe/FrameScenes.h"
+#include "runtime/exe/StatsReport.h"
 #include "runtime/render/RenderImage.h"
 #include "runtime/render/TileScheduler.h"
 #include "runtime/video/FrameSink.h"
@@ -50,6 +51,7 @@ public:
     double total = secondsSince(start);
     stats.geometry += rs.buildSeconds;
     stats.trace += total - rs.buildSeconds;
+    stats.rays += rs.rays;
     ++stats.renders;
     return true;
   }
@@ -80,6 +82,20 @@ void printStats(const FrameRunStats &s, std::ostream &out) {
       << " in the first frame, " << (later > 0 ? double(s.laterFrameEvents) / double(later) : 0.0)
       << " a frame after, with " << (later > 0 ? double(s.replays) / double(later) : 0.0)
       << " replay(s)\n";
+}
+
+// --stats (StatsReport.h): an animation's or a tile's figures, summed over its renders.
+void printRunStats(const FrameRunStats &s, bool animation, std::ostream &out) {
+  if (animation) {
+    printStatCount(out, "frames", uint64_t(s.frames));
+    printStatCount(out, "renders", uint64_t(s.renders));
+  }
+  printStatTime(out, "scene", s.script);
+  printStatTime(out, "bvh build", s.geometry);
+  printStatTime(out, "render", s.trace);
+  printStatTime(out, "output", s.output);
+  printRayStats(out, s.rays, s.trace);
+  printPeakMemory(out);
 }
 
 } // namespace
@@ -155,6 +171,7 @@ int renderFrames(const ImgCompiledScene &compiled, const SceneRunSettings &setti
   }
   stats.output += secondsSince(start);
   if (std::getenv("IMAGINC_TIMING")) printStats(stats, diagStream(settings));
+  if (settings.stats) printRunStats(stats, true, diagStream(settings));
   if (statsOut) *statsOut = stats;
   return 0;
 }
@@ -169,7 +186,9 @@ int renderTile(const ImgCompiledScene &compiled, const SceneRunSettings &setting
     return 1;
   }
   Scene built;
+  const auto sceneStart = Clock::now();
   if (!settings.prebuilt && !buildCompiledScene(compiled, settings, built)) return 1;
+  const double sceneSeconds = settings.prebuilt ? 0.0 : secondsSince(sceneStart);
   // Only the tile's pixels are traced (RenderOptions' crop region): they are
   // those of the single render, each pixel depending only on its position.
   SceneRunSettings tile = settings;
@@ -183,10 +202,14 @@ int renderTile(const ImgCompiledScene &compiled, const SceneRunSettings &setting
   if (!tracer.trace(settings.prebuilt ? *settings.prebuilt : built, pixels, stats)) return 1;
   int bits = settings.render.pngDepth == 16 ? 16 : 8;
   TilePlacement placement{spec, settings.render.width, settings.render.height, rect->x0, rect->y0};
+  const auto outputStart = Clock::now();
   if (!writeTilePng(pixels, placement, bits, settings.render.output, error)) {
     reportSceneMessage(compiled, settings, 0, "error", error);
     return 1;
   }
+  stats.output = secondsSince(outputStart);
+  stats.script = sceneSeconds;
+  if (settings.stats) printRunStats(stats, false, diagStream(settings));
   return 0;
 }
 

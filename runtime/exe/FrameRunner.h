@@ -25,6 +25,7 @@ struct FrameRunStats {
   double geometry = 0;         // the tracer's geometry and BVH build
   double trace = 0;            // tracing
   double output = 0;           // writing pictures / encoding video
+  uint64_t rays = 0;           // rays traced (camera, reflected, refracted, shadow), all renders
   // Replaying the static constructs (FrameScenes.h); zero when not replaying.
   int64_t staticSites = 0;          // top-level constructs the per-frame script replays
   int64_t staticObjects = 0;        // objects they built (in the first frame)

@@ -35,7 +35,7 @@ bool parseSize(std::string_view text, int &w, int &h) {
 RenderArgStatus parseRenderArg(int argc, char **argv, int &i, RenderArgs &args,
                                std::string &error) {
   std::string_view a = argv[i];
-  // Every option below but --quiet takes one value.
+  // Every option below but --quiet and --stats takes one value.
   auto value = [&](const char *&v) {
     if (i + 1 >= argc) {
       error = "option " + std::string(a) + " needs a value";
@@ -52,6 +52,8 @@ RenderArgStatus parseRenderArg(int argc, char **argv, int &i, RenderArgs &args,
   long long n = 0;
   if (a == "--quiet" || a == "-q") {
     args.render.quiet = true;
+  } else if (a == "--stats") {
+    args.stats = true;
   } else if (a == "-o") {
     if (!value(v)) return RenderArgStatus::Error;
     if (!*v) return bad("a file name", v);
@@ -228,6 +230,9 @@ Renders the scene compiled into this program.
   --max-depth N     reflection/refraction depth limit (default 10)
   --max-loop N      pass limit for script loops (default 100000000)
   --quiet           no progress display
+  --stats           print the run's figures, one a line: scene, BVH build,
+                    render, output, samples per pixel, rays, rays per second,
+                    peak memory ("imaginc: stats: NAME: VALUE", on stderr)
 
 Animations and split renders (docs/distributed.md):
   --frames N        render N frames, clock from --clock-from to --clock-to

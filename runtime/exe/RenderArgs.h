@@ -1,6 +1,6 @@
 // The rendering options shared by `imaginc --jit` and render executables
 // (issue 3, "Command line"): -o, --size, --spp, --depth, --threads, --clock,
-// --seed, --quiet, --max-depth, --max-loop; and those of animations and
+// --seed, --quiet, --stats, --max-depth, --max-loop; and those of animations and
 // split renders (issue 8, docs/distributed.md): --frames, --clock-from,
 // --clock-to, --fps, --codec, --frame-range, --tile.
 //
@@ -27,6 +27,7 @@ struct RenderArgs {
   bool seedGiven = false;
   uint64_t loopLimit = 100000000;
   bool help = false;
+  bool stats = false;                   // --stats: print the run's figures (StatsReport.h)
 
   // Animation: frames > 0 renders that many frames, clock stepping from
   // clockFrom to clockTo (frameClock); 0 renders a still at `clock`.

@@ -1,5 +1,6 @@
 #include "runtime/exe/SceneRunner.h"
 #include "runtime/exe/FrameRunner.h"
+#include "runtime/exe/StatsReport.h"
 #include "runtime/texture/SceneBitmaps.h"
 
 #include "runtime/abi/ScriptContext.h"
@@ -118,6 +119,7 @@ SceneRunSettings sceneRunSettings(const RenderArgs &args) {
   s.fps = args.fps;
   s.codec = args.codec;
   s.tile = args.tile;
+  s.stats = args.stats;
   if (const char *full = std::getenv("IMAGINC_FULL_FRAMES")) s.replayStatic = std::string_view(full) != "1";
   return s;
 }
@@ -188,9 +190,16 @@ int runCompiledScene(const ImgCompiledScene &compiled, const SceneRunSettings &s
   // link every variant into the executable.
   if (!compiled.tracer) error = "the compiled scene names no tracer variant";
   RenderStats stats;
-  if (!compiled.tracer || !renderWith(*compiled.tracer, scene, options, error, timing ? &stats : nullptr, warn)) {
+  const bool measured = timing || settings.stats;
+  if (!compiled.tracer || !renderWith(*compiled.tracer, scene, options, error, measured ? &stats : nullptr, warn)) {
     report(compiled, settings, 0, "error", error);
     return 1;
+  }
+  if (settings.stats) {
+    std::ostream &out = diagStream(settings);
+    if (!settings.prebuilt) printStatTime(out, "scene", std::chrono::duration<double>(sceneReady - start).count());
+    printRenderStats(out, stats, stats.outputSeconds);
+    printPeakMemory(out);
   }
   if (timing) {
     using Ms = std::chrono::duration<double, std::milli>;

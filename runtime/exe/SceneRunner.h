@@ -27,6 +27,7 @@ struct SceneRunSettings {
   // used instead of the embedded data or the script.
   const Scene *prebuilt = nullptr;
   std::ostream *diagnostics = nullptr;  // script and render errors; null: std::cerr
+  bool stats = false;                   // --stats: the run's figures on diagnostics (StatsReport.h)
 
   // Animation (FrameRunner.h): frames > 0 renders frames of clock clockFrom
   // .. clockTo (only frameRange's when set) to render.output, a frame

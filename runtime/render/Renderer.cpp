@@ -180,7 +180,10 @@ bool renderWith(const ImgTracerVariant &tracer, const Scene &scene, const Render
   Image image;
   if (!renderImageWith(tracer, scene, options, image, error, stats, warn)) return false;
   int bits = options.pngDepth == 16 ? 16 : 8;
-  return writeImage(image, options.output, bits, error, resolveThreadCount(options.threads));
+  const auto start = std::chrono::steady_clock::now();
+  const bool written = writeImage(image, options.output, bits, error, resolveThreadCount(options.threads));
+  if (stats) stats->outputSeconds = secondsSince(start);
+  return written;
 }
 
 } // namespace imagin

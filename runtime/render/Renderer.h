@@ -66,6 +66,7 @@ struct RenderOptions {
 
 struct RenderStats {
   double buildSeconds = 0, renderSeconds = 0;
+  double outputSeconds = 0;     // render(): writing the picture
   uint64_t rays = 0;
   double samplesPerPixel = 0;   // mean over the picture (spp, or what adaptive sampling took)
   // Adaptive sampling: the samples each pixel of the whole picture took (a

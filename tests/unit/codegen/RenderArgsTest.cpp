@@ -1,4 +1,5 @@
 #include "runtime/exe/RenderArgs.h"
+#include "runtime/exe/SceneRunner.h"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +17,8 @@ TEST(RenderArgs, EveryOptionLandsWhereItBelongs) {
   RenderArgs a;
   std::string error;
   ASSERT_TRUE(parse({"-o", "p.bmp", "--size", "320x200", "--spp", "4", "--depth", "16", "--threads",
-                     "3", "--clock", "2.5", "--seed", "7", "--quiet", "--max-depth", "5", "--max-loop", "99"},
+                     "3", "--clock", "2.5", "--seed", "7", "--quiet", "--max-depth", "5", "--max-loop", "99",
+                     "--stats"},
                     a, error))
       << error;
   EXPECT_EQ(a.render.output, "p.bmp");
@@ -32,6 +34,8 @@ TEST(RenderArgs, EveryOptionLandsWhereItBelongs) {
   EXPECT_TRUE(a.render.quiet);
   EXPECT_EQ(a.render.maxDepth, 5);
   EXPECT_EQ(a.loopLimit, 99u);
+  EXPECT_TRUE(a.stats);
+  EXPECT_TRUE(sceneRunSettings(a).stats);
 }
 
 TEST(RenderArgs, DefaultsAreTheIssuesDefaults) {
