@@ -21,8 +21,13 @@ struct Image {
 };
 
 // Clamped to [0, 1] and rounded to the nearest of 2^bits - 1 levels, no
-// transfer curve (NOTES.md); NaN gives 0.
-uint16_t quantize(double v, int bits);
+// transfer curve (NOTES.md); NaN gives 0. (The clamped value times the levels
+// plus a half is never negative: truncation is the floor.)
+inline uint16_t quantize(double v, int bits) {
+  const double levels = double((1u << bits) - 1);
+  const double clamped = v > 0 ? (v < 1 ? v : 1.0) : 0.0;   // NaN: 0
+  return uint16_t(clamped * levels + 0.5);
+}
 
 // Row y quantised as PNG stores it: RGB, 8 bits or 16 bits big-endian a
 // sample, width * 3 * bits / 8 bytes (the picture writer and the tiles of a

@@ -12,6 +12,7 @@
 #include "runtime/image/Image.h"
 
 #include "runtime/image/FilePtr.h"
+#include "runtime/image/PngFilters.h"
 
 #include <zlib.h>
 
@@ -32,9 +33,13 @@ namespace {
 // 32 rows: enough data per strip that starting a fresh dictionary costs
 // under 1% of the size, and 15 strips at 640x480 to balance two workers.
 constexpr int kStripRows = 32;
-// zlib level 2 with per-row filters: 8% larger than libpng's level 6, five
-// times faster (measured on the bench scenes' pictures).
-constexpr int kDeflateLevel = 2;
+// Per-row filters, then zlib level 1: on six pictures of the bench scenes
+// (640x480) 5-13% less time than level 2 for files 0.3-7% larger (level 2 was
+// 8% larger than libpng's level 6, five times faster). Z_RLE (matches at
+// distance 1 only) was faster still, but a synthetic gradient, whose filtered
+// rows repeat with a period of a pixel, came out three times larger.
+constexpr int kDeflateLevel = 1;
+constexpr int kDeflateStrategy = Z_DEFAULT_STRATEGY;
 
 void appendBigEndian32(std::vector<unsigned char> &out, uint32_t v) {
   out.push_back((unsigned char)(v >> 24));
@@ -53,63 +58,6 @@ void appendChunk(std::vector<unsigned char> &out, const char type[4], const unsi
   appendBigEndian32(out, uint32_t(crc));
 }
 
-inline unsigned char paeth(int a, int b, int c) {
-  int p = a + b - c;
-  int pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
-  if (pa <= pb && pa <= pc) return (unsigned char)a;
-  return (unsigned char)(pb <= pc ? b : c);
-}
-
-// Applies PNG filter `type` (0 none, 1 sub, 2 up, 3 average, 4 Paeth) to
-// `cur` with `prev` the row above (all zero for the first row). The first
-// pixel's bytes, which have no left neighbour, are done apart, so that the
-// loops over the rest have no test in them.
-void applyFilter(int type, const unsigned char *cur, const unsigned char *prev, size_t n, int bpp,
-                 unsigned char *out) {
-  const size_t head = std::min(n, size_t(bpp));
-  switch (type) {
-  case 0: std::memcpy(out, cur, n); break;
-  case 1:
-    std::memcpy(out, cur, head);
-    for (size_t i = head; i < n; ++i) out[i] = (unsigned char)(cur[i] - cur[i - bpp]);
-    break;
-  case 2:
-    for (size_t i = 0; i < n; ++i) out[i] = (unsigned char)(cur[i] - prev[i]);
-    break;
-  case 3:
-    for (size_t i = 0; i < head; ++i) out[i] = (unsigned char)(cur[i] - (prev[i] >> 1));
-    for (size_t i = head; i < n; ++i) out[i] = (unsigned char)(cur[i] - ((cur[i - bpp] + prev[i]) >> 1));
-    break;
-  default:
-    // Paeth with no left neighbour predicts the byte above.
-    for (size_t i = 0; i < head; ++i) out[i] = (unsigned char)(cur[i] - prev[i]);
-    for (size_t i = head; i < n; ++i) out[i] = (unsigned char)(cur[i] - paeth(cur[i - bpp], prev[i], prev[i - bpp]));
-    break;
-  }
-}
-
-// The filter the PNG specification recommends choosing per row (§12.8): the
-// one whose output, read as signed bytes, has the smallest sum of magnitudes
-// (the first such in the order 0-4). Its output is left in `out`; `scratch`
-// takes the others.
-int chooseFilter(const unsigned char *cur, const unsigned char *prev, size_t n, int bpp, unsigned char *out,
-                 unsigned char *scratch) {
-  int best = 0;
-  uint64_t bestSum = UINT64_MAX;
-  unsigned char *trial = scratch, *kept = out;
-  for (int type = 0; type < 5; ++type) {
-    applyFilter(type, cur, prev, n, bpp, trial);
-    uint64_t sum = 0;
-    for (size_t i = 0; i < n; ++i) sum += uint64_t(std::abs(int(int8_t(trial[i]))));
-    if (sum < bestSum) {
-      bestSum = sum, best = type;
-      std::swap(trial, kept);
-    }
-  }
-  if (kept != out) std::memcpy(out, kept, n);
-  return best;
-}
-
 struct Strip {
   std::vector<unsigned char> deflated;
   uLong adler = 1;
@@ -121,7 +69,7 @@ struct DeflateStream {
   z_stream z{};
   bool ready = false;
   DeflateStream() {
-    ready = deflateInit2(&z, kDeflateLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) == Z_OK;
+    ready = deflateInit2(&z, kDeflateLevel, Z_DEFLATED, -15, 8, kDeflateStrategy) == Z_OK;
   }
   ~DeflateStream() {
     if (ready) deflateEnd(&z);
@@ -138,7 +86,7 @@ void encodeStrip(const Image &image, int bits, int y0, int y1, bool last, Deflat
   unsigned char *o = raw.data();
   for (int y = y0; y < y1; ++y) {
     quantizePngRow(image, y, bits, cur.data());
-    *o = (unsigned char)chooseFilter(cur.data(), prev.data(), rowBytes, bpp, o + 1, scratch.data());
+    *o = (unsigned char)png::chooseFilter(cur.data(), prev.data(), rowBytes, bpp, o + 1, scratch.data());
     o += 1 + rowBytes;
     std::swap(prev, cur);
   }
@@ -208,8 +156,9 @@ bool writePng(const Image &image, const std::string &path, int requestedBits, st
   header.insert(header.end(), {(unsigned char)bits, 2 /* RGB */, 0, 0, 0 /* not interlaced */});
   appendChunk(out, "IHDR", header.data(), header.size());
 
-  // The zlib header: deflate, 32 KiB window, "fast" level; (CMF*256+FLG) % 31 == 0.
-  const unsigned char zlibHeader[2] = {0x78, 0x5e};
+  // The zlib header: deflate, 32 KiB window, the "fastest" level (what zlib
+  // itself writes for level 1); (CMF*256+FLG) % 31 == 0.
+  const unsigned char zlibHeader[2] = {0x78, 0x01};
   appendChunk(out, "IDAT", zlibHeader, 2);
   uLong adler = 0;
   for (size_t i = 0; i < strips.size(); ++i) {

@@ -54,12 +54,27 @@ bool preferHugePages() {
   void *block = std::malloc(reserve);
   void *after = sbrk(0);
   bool advised = false;
+  uintptr_t lo = 0;
   if (block && before != reinterpret_cast<void *>(-1) && after != reinterpret_cast<void *>(-1)) {
-    uintptr_t lo = (reinterpret_cast<uintptr_t>(before) + kHuge - 1) & ~(kHuge - 1);
+    lo = (reinterpret_cast<uintptr_t>(before) + kHuge - 1) & ~(kHuge - 1);
     uintptr_t hi = reinterpret_cast<uintptr_t>(after) & ~(kHuge - 1);
     advised = hi > lo && madvise(reinterpret_cast<void *>(lo), hi - lo, MADV_HUGEPAGE) == 0;
   }
   std::free(block);   // back to the heap's top: reserved, untouched, kept
+  if (advised) {
+    // The heap's top now starts where the block did, below the first 2 MiB
+    // boundary: up to 2 MiB that no huge page can back (the huge page around
+    // them would reach below the heap). The first large allocation, a
+    // picture, would fault them in 4 KiB at a time: 512 faults, 6 ms on the
+    // benchmark machine, before anything is traced. A chunk up to the
+    // boundary, taken and never touched (address space only), moves the top
+    // there.
+    const uintptr_t start = reinterpret_cast<uintptr_t>(block);
+    // (Kept in a volatile for the life of the process: a compiler may drop
+    // an allocation whose pointer is never used.)
+    static void *volatile pad = nullptr;
+    if (lo > start + 64) pad = std::malloc(lo - start - 32);
+  }
   return advised;
 #else
   return false;

@@ -57,6 +57,16 @@ TEST(HugePages, HeapAdvisedWhereTheKernelWantsIt) {
   if (thpMode() != "madvise") GTEST_SKIP() << "THP mode is '" << thpMode() << "', not madvise";
   unsetenv("IMAGIN_HUGEPAGES");
   ASSERT_TRUE(preferHugePages());
+  {
+    // The first large block starts at the first 2 MiB boundary of the
+    // advised part: only its chunk header lies below it, on a small page
+    // (without the heap's pad, up to its first 2 MiB would).
+    char *first = static_cast<char *>(std::malloc(size_t(8) << 20));
+    ASSERT_NE(first, nullptr);
+    EXPECT_TRUE(advisedForHugePages(first + 4096)) << flagsOf(first);
+    EXPECT_LE((reinterpret_cast<uintptr_t>(first) + 64) % (uintptr_t(2) << 20), uintptr_t(64));
+    std::free(first);
+  }
   // Large blocks come from the advised heap, not from mmap'd chunks (glibc's
   // default above 128 KiB); so do small ones once the heap's first free
   // stretch, from before the call, is used up.
