@@ -46,11 +46,14 @@ private:
     return 2 + ((light + (light >> 12)) & (kLightSlots - 1));
   }
 
+  // Only `valid` is set when a sampler is made: the rest is read only once
+  // it is true. (Subdivision makes a sampler for every point it traces;
+  // zeroing all 240 bytes was a visible part of a point's cost.)
   struct Cached {
-    uint64_t seed = 0;
-    uint32_t px = 0, py = 0, pair = 0;
+    uint64_t seed;
+    uint32_t px, py, pair;
     bool valid = false;
-    OwenSobolScramble scramble{};
+    OwenSobolScramble scramble;
   };
   mutable Cached cached_[2 + kLightSlots];
 };
