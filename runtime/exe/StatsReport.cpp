@@ -50,6 +50,11 @@ void printStatNote(std::ostream &out, std::string_view name, std::string_view te
 void printRenderStats(std::ostream &out, const RenderStats &stats, double outputSeconds) {
   printStatTime(out, "bvh build", stats.buildSeconds);
   printStatTime(out, "render", stats.renderSeconds);
+  if (stats.cornerPassSeconds > 0 || stats.splitPassSeconds > 0) {
+    printStatTime(out, "corner pass", stats.cornerPassSeconds);
+    printStatTime(out, "split pass", stats.splitPassSeconds);
+  }
+  if (stats.adaptiveRounds > 0) printStatCount(out, "adaptive rounds", uint64_t(stats.adaptiveRounds));
   if (outputSeconds >= 0) printStatTime(out, "output", outputSeconds);
   printLine(out, "samples per pixel", formatted("%.4g", stats.samplesPerPixel));
   printRayStats(out, stats.rays, stats.renderSeconds);

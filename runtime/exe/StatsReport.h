@@ -28,9 +28,11 @@ void printStatNote(std::ostream &out, std::string_view name, std::string_view te
 // "rays: N" and, when seconds > 0, "rays per second: R Mrays/s".
 void printRayStats(std::ostream &out, uint64_t rays, double seconds);
 
-// The figures of one traced picture: BVH build, render (tracing), output
-// (writing the picture; skipped when negative), samples per pixel, rays (camera, reflected,
-// refracted and shadow rays), rays per second of the render, in Mrays/s.
+// The figures of one traced picture: BVH build, render (tracing; with
+// subdivision also its corner and split passes, with adaptive sampling its
+// rounds), output (writing the picture; skipped when negative), samples per
+// pixel, rays (camera, reflected, refracted and shadow rays), rays per second
+// of the render, in Mrays/s.
 void printRenderStats(std::ostream &out, const RenderStats &stats, double outputSeconds);
 
 // The process's peak resident memory so far, "peak memory: 23.4 MB" (MB of

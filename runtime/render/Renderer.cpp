@@ -151,6 +151,9 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
     stats->samplesPerPixel =
         subdivided ? subdivisionResult.meanSamples : adaptive ? adaptiveResult.meanSamples : double(spp);
     stats->adaptiveSamples = subdivided ? std::move(subdivisionResult.samples) : std::move(adaptiveResult.samples);
+    stats->cornerPassSeconds = subdivisionResult.cornerSeconds;
+    stats->splitPassSeconds = subdivisionResult.splitSeconds;
+    stats->adaptiveRounds = adaptive ? adaptiveResult.rounds : 0;
     for (size_t i = 0; i < rays.size(); i += 8) stats->rays += rays[i];
   }
   return true;

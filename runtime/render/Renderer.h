@@ -69,6 +69,10 @@ struct RenderStats {
   double outputSeconds = 0;     // render(): writing the picture
   uint64_t rays = 0;
   double samplesPerPixel = 0;   // mean over the picture (spp, or what adaptive sampling took)
+  // The sampler's passes: subdivision's corner and split passes (wall
+  // seconds, zero otherwise), adaptive sampling's rounds (zero otherwise).
+  double cornerPassSeconds = 0, splitPassSeconds = 0;
+  int adaptiveRounds = 0;
   // Adaptive sampling: the samples each pixel of the whole picture took (a
   // crop is cut from a whole render), row-major, for the benchmark's and the
   // tests' view of where they went; with --aa-depth the samples each pixel of

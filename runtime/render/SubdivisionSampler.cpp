@@ -5,6 +5,7 @@
 #include "runtime/render/TileScheduler.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 
@@ -152,6 +153,7 @@ void renderSubdivided(const CameraModel &camera, const Integrator &integrator, c
   const int cw = width + 1, ch = height + 1;
 
   // Pass 1: the pixel corners, each shared by up to four pixels.
+  const auto cornerStart = std::chrono::steady_clock::now();
   std::vector<Color> corner(size_t(cw) * ch);
   runTiles(
       cw, ch, 16, threads,
@@ -167,6 +169,7 @@ void renderSubdivided(const CameraModel &camera, const Integrator &integrator, c
   // border of two tiles is traced by each: tiles are as large as a finest
   // grid of 257 x 257 points allows, and at most 32 pixels (enough tiles to
   // balance the threads).
+  const auto splitStart = std::chrono::steady_clock::now();
   const int tileSize = std::clamp(256 >> depth, 4, 32);
   std::vector<uint32_t> traced(size_t(width) * height, 0);
   std::vector<std::unique_ptr<TileSquares>> workers(size_t(resolveThreadCount(threads)));
@@ -188,6 +191,9 @@ void renderSubdivided(const CameraModel &camera, const Integrator &integrator, c
       tick ? std::function<void(double)>([&](double t) { tick(0.5 + 0.5 * t); }) : std::function<void(double)>());
 
   if (result) {
+    using Seconds = std::chrono::duration<double>;
+    result->cornerSeconds = Seconds(splitStart - cornerStart).count();
+    result->splitSeconds = Seconds(std::chrono::steady_clock::now() - splitStart).count();
     double total = double(cw) * ch;
     for (uint32_t &n : traced) {
       total += n;

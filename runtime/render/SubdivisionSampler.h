@@ -52,6 +52,7 @@ constexpr double kSubdivisionJitter = 0.25;
 struct SubdivisionResult {
   std::vector<uint32_t> samples;   // per pixel of the region, row-major: samples it traced (+1 for its corner)
   double meanSamples = 0;          // rays from the camera per pixel
+  double cornerSeconds = 0, splitSeconds = 0;   // the two passes' wall times
 };
 
 // The contrast of four corner values: the largest difference of a channel's
