@@ -198,7 +198,7 @@ int runCompiledScene(const ImgCompiledScene &compiled, const SceneRunSettings &s
   if (settings.stats) {
     std::ostream &out = diagStream(settings);
     if (!settings.prebuilt) printStatTime(out, "scene", std::chrono::duration<double>(sceneReady - start).count());
-    printRenderStats(out, stats, stats.outputSeconds);
+    printRenderStats(out, stats);
     printPeakMemory(out);
   }
   if (timing) {

@@ -47,7 +47,7 @@ void printStatNote(std::ostream &out, std::string_view name, std::string_view te
   printLine(out, name, std::string(text));
 }
 
-void printRenderStats(std::ostream &out, const RenderStats &stats, double outputSeconds) {
+void printRenderStats(std::ostream &out, const RenderStats &stats) {
   printStatTime(out, "bvh build", stats.buildSeconds);
   printStatTime(out, "render", stats.renderSeconds);
   if (stats.cornerPassSeconds > 0 || stats.splitPassSeconds > 0) {
@@ -55,7 +55,7 @@ void printRenderStats(std::ostream &out, const RenderStats &stats, double output
     printStatTime(out, "split pass", stats.splitPassSeconds);
   }
   if (stats.adaptiveRounds > 0) printStatCount(out, "adaptive rounds", uint64_t(stats.adaptiveRounds));
-  if (outputSeconds >= 0) printStatTime(out, "output", outputSeconds);
+  printStatTime(out, "output", stats.outputSeconds);
   printLine(out, "samples per pixel", formatted("%.4g", stats.samplesPerPixel));
   printRayStats(out, stats.rays, stats.renderSeconds);
 }

@@ -30,10 +30,10 @@ void printRayStats(std::ostream &out, uint64_t rays, double seconds);
 
 // The figures of one traced picture: BVH build, render (tracing; with
 // subdivision also its corner and split passes, with adaptive sampling its
-// rounds), output (writing the picture; skipped when negative), samples per
-// pixel, rays (camera, reflected, refracted and shadow rays), rays per second
-// of the render, in Mrays/s.
-void printRenderStats(std::ostream &out, const RenderStats &stats, double outputSeconds);
+// rounds), output (writing the picture), samples per pixel, rays (camera,
+// reflected, refracted and shadow rays), rays per second of the render, in
+// Mrays/s.
+void printRenderStats(std::ostream &out, const RenderStats &stats);
 
 // The process's peak resident memory so far, "peak memory: 23.4 MB" (MB of
 // 2^20 bytes, as getrusage counts it in KiB); nothing where it is unknown.
