@@ -15,6 +15,7 @@
 #include "compiler/codegen/Optimizer.h"
 #include "runtime/abi/ScriptContext.h"
 #include "runtime/exe/SceneRunner.h"
+#include "runtime/platform/Seconds.h"
 
 #ifdef IMAGIN_HAVE_EVAL
 #include "ir/eval/Evaluator.h"
@@ -34,9 +35,6 @@ namespace imagin {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 enum class Target { Jit, Executable, Listing };
 

@@ -12,6 +12,7 @@
 #include "runtime/abi/ScriptContext.h"
 #include "runtime/exe/SceneRunner.h"
 #include "runtime/exe/StatsReport.h"
+#include "runtime/platform/Seconds.h"
 #include "runtime/scene/SceneDump.h"
 #include "runtime/texture/SceneBitmaps.h"
 
@@ -96,10 +97,6 @@ std::string defaultOutput(const std::string &scene, const char *extension) {
   return p.filename().string();
 }
 
-double secondsSince(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
 // --stats: the back end's stages (CompileTimings).
 void printCompileStats(const CompileTimings &t, bool linked) {
   printStatTime(std::cerr, "prepare", t.prepare);
@@ -121,9 +118,8 @@ int runPipeline(const DriverOptions &opt, SourceManager &sources, Diagnostics &d
   // --stats: each stage's time as it ends (StatsReport.h).
   auto stageStart = std::chrono::steady_clock::now();
   auto stageEnd = [&](std::string_view name) {
-    auto now = std::chrono::steady_clock::now();
-    if (opt.run.stats) printStatTime(std::cerr, name, std::chrono::duration<double>(now - stageStart).count());
-    stageStart = now;
+    if (opt.run.stats) printStatTime(std::cerr, name, secondsSince(stageStart));
+    stageStart = std::chrono::steady_clock::now();
   };
 
   // Front end

@@ -3,6 +3,7 @@
 
 #include "runtime/exe/FrameScenes.h"
 #include "runtime/exe/StatsReport.h"
+#include "runtime/platform/Seconds.h"
 #include "runtime/render/RenderImage.h"
 #include "runtime/render/TileScheduler.h"
 #include "runtime/video/FrameSink.h"
@@ -18,10 +19,6 @@ namespace imagin {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 std::ostream &diagStream(const SceneRunSettings &s) {
   return s.diagnostics ? *s.diagnostics : std::cerr;

@@ -1,16 +1,13 @@
 // FrameScenes (FrameScenes.h): the first frame records, later frames replay.
 #include "runtime/exe/FrameScenes.h"
 
+#include "runtime/platform/Seconds.h"
 #include "runtime/texture/SceneBitmaps.h"
 
 #include <chrono>
 
 namespace imagin {
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 bool hasFrameScript(const ImgCompiledScene &compiled) {
   return compiled.version == IMG_COMPILED_SCENE_VERSION && compiled.frame_script && compiled.script &&

@@ -1,6 +1,7 @@
 // render(): geometry, cameras, tiles, picture.
 #include "runtime/render/Renderer.h"
 
+#include "runtime/platform/Seconds.h"
 #include "runtime/render/AdaptiveSampler.h"
 #include "runtime/render/CameraModel.h"
 #include "runtime/render/Integrator.h"
@@ -17,10 +18,6 @@
 namespace imagin {
 
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 } // namespace
 
@@ -153,7 +150,7 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
     stats->adaptiveSamples = subdivided ? std::move(subdivisionResult.samples) : std::move(adaptiveResult.samples);
     stats->cornerPassSeconds = subdivisionResult.cornerSeconds;
     stats->splitPassSeconds = subdivisionResult.splitSeconds;
-    stats->adaptiveRounds = adaptive ? adaptiveResult.rounds : 0;
+    stats->adaptiveRounds = adaptiveResult.rounds;   // 0 unless adaptive
     for (size_t i = 0; i < rays.size(); i += 8) stats->rays += rays[i];
   }
   return true;

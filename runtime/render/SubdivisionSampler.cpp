@@ -1,6 +1,7 @@
 // Recursive subdivision of pixels whose corners disagree (SubdivisionSampler.h).
 #include "runtime/render/SubdivisionSampler.h"
 
+#include "runtime/platform/Seconds.h"
 #include "runtime/render/PixelSampler.h"
 #include "runtime/render/TileScheduler.h"
 
@@ -191,9 +192,8 @@ void renderSubdivided(const CameraModel &camera, const Integrator &integrator, c
       tick ? std::function<void(double)>([&](double t) { tick(0.5 + 0.5 * t); }) : std::function<void(double)>());
 
   if (result) {
-    using Seconds = std::chrono::duration<double>;
-    result->cornerSeconds = Seconds(splitStart - cornerStart).count();
-    result->splitSeconds = Seconds(std::chrono::steady_clock::now() - splitStart).count();
+    result->cornerSeconds = std::chrono::duration<double>(splitStart - cornerStart).count();
+    result->splitSeconds = secondsSince(splitStart);
     double total = double(cw) * ch;
     for (uint32_t &n : traced) {
       total += n;
