@@ -540,6 +540,12 @@ class Bench:
             return fig["rays_per_s"]
         return fig["rays"] / render_s if fig["rays"] and render_s else None
 
+    def figure_columns(self, mode, info, fig, render_s):
+        """A row's columns from the run's --stats figures (run_figures)."""
+        return dict(compile_s=self.compile_of(mode, info, fig), parse_s=fig["parse_s"],
+                    evaluate_s=fig["evaluate_s"], optimise_s=fig["optimise_s"], codegen_s=fig["codegen_s"],
+                    bvh_s=fig["bvh_s"], rays=fig["rays"], rays_per_s=self.rate_of(fig, render_s))
+
     # -- compile-time breakdown
 
     def timed(self, cmd, **kw):
@@ -668,11 +674,8 @@ class Bench:
                 row = self.add_row(scene=name, mode=mode, spp=spp, width=w, height=h,
                                    threads=self.args.threads or os.cpu_count(),
                                    wall_s=r.wall, render_s=render_s, render_estimated=estimated,
-                                   compile_s=self.compile_of(mode, info, fig),
-                                   parse_s=fig["parse_s"], evaluate_s=fig["evaluate_s"],
-                                   optimise_s=fig["optimise_s"], codegen_s=fig["codegen_s"], bvh_s=fig["bvh_s"],
-                                   rays=fig["rays"], rays_per_s=self.rate_of(fig, render_s),
                                    peak_rss_mb=r.maxrss_kb / 1024.0,
+                                   **self.figure_columns(mode, info, fig, render_s),
                                    rmse=m.get("rmse"), relmse=m.get("relmse"), flip=m.get("flip"),
                                    flip_max=m.get("flip_max"), worst=m.get("worst"), over_k=m.get("over_k"),
                                    same_as_jit=same)
@@ -705,11 +708,8 @@ class Bench:
         w, h = self.args.size
         info = self.compile_info.get(name, {})
         return self.add_row(scene=name, mode=mode, width=w, height=h, threads=self.args.threads or os.cpu_count(),
-                            wall_s=r.wall, compile_s=self.compile_of(mode, info, fig), render_s=render_s,
-                            render_estimated=estimated, parse_s=fig["parse_s"], evaluate_s=fig["evaluate_s"],
-                            optimise_s=fig["optimise_s"], codegen_s=fig["codegen_s"], bvh_s=fig["bvh_s"],
-                            rays=fig["rays"], rays_per_s=self.rate_of(fig, render_s),
-                            peak_rss_mb=r.maxrss_kb / 1024.0,
+                            wall_s=r.wall, render_s=render_s, render_estimated=estimated,
+                            peak_rss_mb=r.maxrss_kb / 1024.0, **self.figure_columns(mode, info, fig, render_s),
                             rmse=m.get("rmse"), relmse=m.get("relmse"), flip=m.get("flip"),
                             flip_max=m.get("flip_max"), worst=m.get("worst"), over_k=m.get("over_k"), **rung)
 
