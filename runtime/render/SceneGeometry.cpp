@@ -514,9 +514,22 @@ bool SceneGeometry::nearestHere(const Ray &ray, double tMin, double tMax, SceneH
   }
   // The same query as the one-item tree's below, whose box test only filters.
   if (spheresOnly_) return compactSpheres_->CompactSphereNode::intersect(ray, tMin, tMax, hit) || found;
+  // Coincident surfaces: of crossings at exactly the same t, the unbounded
+  // nodes' come first, then the bounded ones' in their order (the scene's),
+  // whatever order the tree visits them in. An item before the one found so
+  // far is asked for t up to and including it (t < the next double up), and
+  // the walk's bound is kept a few ulps beyond the nearest crossing: a box
+  // holding a tied crossing may compute its entry an ulp above it.
+  // tieBelow: the items that win a tie are those below it; none until an
+  // item is found (tMax is then the query's bound or an unbounded crossing).
+  uint32_t tieBelow = 0;
+  double nearestT = tMax;
   bvh_.traverse(ray, tMin, tMax, [&](uint32_t prim, double &tFar) {
-    if (bounded_[prim]->intersect(ray, tMin, tFar, hit)) {
-      tFar = hit.t;
+    double limit = prim < tieBelow ? std::nextafter(nearestT, HUGE_VAL) : nearestT;
+    if (bounded_[prim]->intersect(ray, tMin, limit, hit)) {
+      nearestT = hit.t;
+      tFar = nearestT + std::fabs(nearestT) * 0x1p-48;
+      tieBelow = prim;
       found = true;
     }
     return false;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <random>
@@ -79,4 +80,35 @@ TEST(Bvh, HundredThousandSpheresBuildQuickly) {
               g.bvh().nodes().size());
   EXPECT_LT(cpu, 0.5);
   EXPECT_LE(g.bvh().nodes().size(), 2 * objects.size());
+}
+
+// Coincident surfaces in separate objects cross a ray at exactly the same t:
+// the object first in the scene's order wins, whatever order the tree's walk
+// (nearest box first) meets them in, and whatever side the ray comes from.
+TEST(Bvh, CoincidentSurfacesGoToTheEarliestObject) {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-10, 10), size(0.05, 0.4);
+  std::vector<Object> objects;
+  const std::vector<size_t> copies = {37, 120, 260, 499};
+  for (size_t i = 0; i < 500; ++i) {
+    bool copy = std::find(copies.begin(), copies.end(), i) != copies.end();
+    objects.push_back(copy ? box({-1, -1, -1}, 2, 2, 2) : box({u(rng), u(rng), u(rng)}, size(rng), size(rng), size(rng)));
+  }
+  SceneGeometry g;
+  g.build(objects, {});
+  std::normal_distribution<double> gauss;
+  int onCopies = 0;
+  for (int k = 0; k < 2000; ++k) {
+    Vec3 dir = normalize(Vec3{gauss(rng), gauss(rng), gauss(rng)});
+    Vec3 target{0.9 * u(rng) / 10, 0.9 * u(rng) / 10, 0.9 * u(rng) / 10};
+    Ray ray{target - dir * 15, dir};
+    SceneHit h;
+    ASSERT_TRUE(g.nearest(ray, 0, 1e300, h)) << k;
+    if (h.leaf->object >= &objects[0] + 500 || h.leaf->object < &objects[0]) FAIL() << k;
+    size_t index = size_t(h.leaf->object - &objects[0]);
+    if (std::find(copies.begin(), copies.end(), index) == copies.end()) continue;   // a small box in front
+    ++onCopies;
+    EXPECT_EQ(index, copies[0]) << k;
+  }
+  EXPECT_GT(onCopies, 1000);
 }
