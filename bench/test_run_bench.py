@@ -232,12 +232,16 @@ class Repeat(unittest.TestCase):
     def test_keeps_the_fastest_run(self):
         with tempfile.TemporaryDirectory() as d:
             count = os.path.join(d, "count")
-            # Runs sleep 0.3 s, 0.02 s, 0.2 s in turn: the second is kept.
-            cmd = self.counting(count, "time.sleep([0.3, 0.02, 0.2][n])\nprint('run', n)\n")
+            # Runs sleep 0.8 s, 0 s, 0.5 s in turn: the second is kept. The
+            # gaps are far wider than a Python start on a loaded machine (the
+            # test command runs two tests at a time): with 0.3, 0.02 and 0.2 s
+            # this was the file's only assertion on time, and the file failed
+            # once in a full test run while passing alone.
+            cmd = self.counting(count, "time.sleep([0.8, 0, 0.5][n])\nprint('run', n)\n")
             r = run_bench.Bench.timed(self.bench(3), cmd, timeout=30)
             self.assertTrue(r.ok)
             self.assertIn("run 1", r.stdout)
-            self.assertLess(r.wall, 0.2)
+            self.assertLess(r.wall, 0.5)
             self.assertEqual(open(count).read(), "3")
 
     def test_once_by_default_and_a_failure_ends_it(self):
