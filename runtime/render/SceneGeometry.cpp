@@ -3,6 +3,7 @@
 
 #include "runtime/render/CompactSphereNode.h"
 #include "runtime/render/SpanAlgebra.h"
+#include "runtime/shapes/PlaneShape.h"
 #include "runtime/shapes/ShapeFactory.h"
 
 #include <algorithm>
@@ -445,7 +446,15 @@ void SceneGeometry::buildObjects(size_t count, ObjectAt objectAt, bool keepRange
   unboundedLeaf_.clear();
   for (const GeoNode *n : unbounded_) {
     const auto *leafNode = dynamic_cast<const LeafNode *>(n);
-    unboundedLeaf_.push_back(leafNode ? leafNode->leaf() : nullptr);
+    UnboundedLeaf u;
+    u.leaf = leafNode ? leafNode->leaf() : nullptr;
+    const auto *plane = u.leaf ? dynamic_cast<const PlaneShape *>(u.leaf->shape.get()) : nullptr;
+    if (plane && u.leaf->identity) {
+      u.worldPlane = true;
+      u.point = plane->point();
+      u.normal = plane->normal();
+    }
+    unboundedLeaf_.push_back(u);
   }
   std::vector<Bounds3> boxes;
   boxes.reserve(bounded_.size());
@@ -499,7 +508,16 @@ bool SceneGeometry::nearest(const Ray &ray, double tMin, double tMax, SceneHit &
 bool SceneGeometry::nearestHere(const Ray &ray, double tMin, double tMax, SceneHit &hit) const {
   bool found = false;
   for (size_t i = 0; i < unbounded_.size(); ++i) {
-    if (const Leaf *leaf = unboundedLeaf_[i]) {
+    const UnboundedLeaf &u = unboundedLeaf_[i];
+    if (u.worldPlane) {
+      // PlaneShape::intersect, inline.
+      double t;
+      if (planeCrossing(u.normal, u.point, ray, tMin, tMax, t)) {
+        hit = {t, u.leaf, Hit{t, 0, 0}, false};
+        tMax = t;
+        found = true;
+      }
+    } else if (const Leaf *leaf = u.leaf) {
       // LeafNode::intersect without its virtual call.
       Hit h;
       if (leaf->shape->intersect(leaf->toObject(ray), tMin, tMax, h)) {
@@ -582,8 +600,16 @@ Color SceneGeometry::transmittanceHere(const Ray &ray, double tMin, double tMax)
     t *= nodeTransmittance(n, ray, tMin, tMax);
     return maxComponent(t) <= 0;
   };
-  for (const GeoNode *n : unbounded_)
-    if (visit(*n)) return {0, 0, 0};
+  for (size_t i = 0; i < unbounded_.size(); ++i) {
+    const UnboundedLeaf &u = unboundedLeaf_[i];
+    if (u.worldPlane && unbounded_[i]->opaque) {
+      // An opaque plane blocks the segment or leaves it whole (nodeTransmittance, inline).
+      double tc;
+      if (planeCrossing(u.normal, u.point, ray, tMin, tMax, tc)) return {0, 0, 0};
+    } else if (visit(*unbounded_[i])) {
+      return {0, 0, 0};
+    }
+  }
   // Only opaque nodes so far: t is exactly 1 (a product of ones), and the
   // spheres leave it 1 or make it 0.
   if (spheresOnly_ && unboundedOpaque_)

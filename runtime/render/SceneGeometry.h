@@ -201,9 +201,17 @@ private:
   // shadow ray's transmittance is 0 or 1 whatever the order of the tests.
   bool spheresOnly_ = false;
   bool unboundedOpaque_ = true;
-  // By unbounded_ index: its Leaf where the node is a plain leaf (a plane),
-  // whose shape nearestHere() asks directly, as the leaf's node would.
-  std::vector<const Leaf *> unboundedLeaf_;
+  // By unbounded_ index: its Leaf where the node is a plain leaf, whose shape
+  // nearestHere() asks directly, as the leaf's node would; for a plane in
+  // world space (the floor of most scenes), its point and normal, tested
+  // inline (planeCrossing) without the shape's virtual call: 13% of a primary
+  // ray's time over 10^4 spheres (bench/embree) went to that call.
+  struct UnboundedLeaf {
+    const Leaf *leaf = nullptr;
+    bool worldPlane = false;
+    Vec3 point, normal;
+  };
+  std::vector<UnboundedLeaf> unboundedLeaf_;
   std::vector<LeafRange> objectLeaves_;   // by object built from
   const SceneGeometry *fixed_ = nullptr;  // an animation's unmoving objects (buildFrame)
 };

@@ -10,14 +10,8 @@ PlaneShape::PlaneShape(Vec3 point, Vec3 normal)
     : p0_(point), frame_(frameFromAxis(normalize(normal))), offset_(dot(frame_.z, p0_)) {}
 
 bool PlaneShape::intersect(const Ray &ray, double tMin, double tMax, Hit &hit) const {
-  double denom = dot(frame_.z, ray.dir);
-  if (denom == 0) return false;
-  double num = dot(frame_.z, p0_ - ray.origin);
-  // t = num / denom is positive only where both have one sign: a plane behind
-  // the ray (a shadow ray going up from the floor's side) needs no division.
-  if (tMin >= 0 && !(denom > 0 ? num > 0 : num < 0)) return false;
-  double t = num / denom;
-  if (!(t > tMin && t < tMax)) return false;
+  double t;
+  if (!planeCrossing(frame_.z, p0_, ray, tMin, tMax, t)) return false;
   hit = {t, 0, 0};
   return true;
 }

@@ -7,12 +7,30 @@
 
 namespace imagin {
 
+// The crossing of a ray with the plane through p0 of unit normal n, with
+// tMin < t < tMax: PlaneShape::intersect's arithmetic, inline so that the
+// tracer's unbounded planes (SceneGeometry) are tested without a virtual call.
+inline bool planeCrossing(Vec3 n, Vec3 p0, const Ray &ray, double tMin, double tMax, double &t) {
+  double denom = dot(n, ray.dir);
+  if (denom == 0) return false;
+  double num = dot(n, p0 - ray.origin);
+  // t = num / denom is positive only where both have one sign: a plane behind
+  // the ray (a shadow ray going up from the floor's side) needs no division.
+  if (tMin >= 0 && !(denom > 0 ? num > 0 : num < 0)) return false;
+  double tc = num / denom;
+  if (!(tc > tMin && tc < tMax)) return false;
+  t = tc;
+  return true;
+}
+
 class PlaneShape final : public Shape {
 public:
   PlaneShape(Vec3 point, Vec3 normal);
   Bounds3 bounds() const override { return Bounds3::infinite(); }
   bool isSolid() const override { return false; }
   bool intersect(const Ray &ray, double tMin, double tMax, Hit &hit) const override;
+  Vec3 point() const { return p0_; }
+  Vec3 normal() const { return frame_.z; }
   void intervals(const Ray &ray, IntervalList &out) const override;
   int convexInterval(const Ray &ray, Interval &out) const override;   // the half-space
   void crossings(const Ray &ray, HitList &out) const override;

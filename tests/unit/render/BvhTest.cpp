@@ -112,3 +112,46 @@ TEST(Bvh, CoincidentSurfacesGoToTheEarliestObject) {
   }
   EXPECT_GT(onCopies, 1000);
 }
+
+// Planes in world space are tested inline (planeCrossing), not through their
+// shape: the nearest hit and the shadow test must agree with the shape's own
+// intersection to the last bit, from both sides of the planes and along them.
+TEST(Bvh, WorldPlanesAgreeWithTheirShapes) {
+  std::vector<Object> objects = {plane({0, 0, -1}, {0, 0, 1}), plane({3, 1, 0}, {1, 0.5, -0.2}),
+                                 sphere({0, 0, 0}, 0.5), sphere({4, 4, 4}, 0.5)};
+  SceneGeometry g;
+  g.build(objects, {});
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> gauss;
+  std::uniform_real_distribution<double> u(-8, 8);
+  int planeHits = 0, blocked = 0;
+  for (int k = 0; k < 4000; ++k) {
+    Vec3 dir{gauss(rng), gauss(rng), gauss(rng)};
+    if (k % 10 == 0) dir.z = 0;   // parallel to the floor
+    Ray ray{{u(rng), u(rng), u(rng)}, dir};
+    double tMax = k % 3 == 0 ? 1e300 : 5.0;
+    SceneHit h;
+    bool got = g.nearest(ray, 0, tMax, h);
+    double best = tMax;
+    const Leaf *bestLeaf = nullptr;
+    for (const auto &leaf : g.leaves()) {
+      Hit lh;
+      if (leaf->shape->intersect(leaf->toObject(ray), 0, best, lh)) {
+        best = lh.t;
+        bestLeaf = leaf.get();
+      }
+    }
+    ASSERT_EQ(got, bestLeaf != nullptr) << k;
+    if (got) {
+      EXPECT_EQ(h.t, best) << k;
+      EXPECT_EQ(h.leaf, bestLeaf) << k;
+      planeHits += bestLeaf->object == &objects[0] || bestLeaf->object == &objects[1];
+    }
+    // Opaque surfaces: the segment is blocked exactly when some leaf crosses it.
+    bool shadowed = maxComponent(g.transmittance(ray, 0, tMax)) <= 0;
+    EXPECT_EQ(shadowed, bestLeaf != nullptr) << k;
+    blocked += shadowed;
+  }
+  EXPECT_GT(planeHits, 1000);
+  EXPECT_GT(blocked, 1000);
+}
