@@ -1,6 +1,8 @@
 // The shading of one ray tree.
 #include "runtime/render/Integrator.h"
 
+#include "runtime/math/MaterialPow.h"
+
 #include "runtime/render/Media.h"
 #include "runtime/render/Optics.h"
 #include "runtime/texture/LocalBase.h"
@@ -27,11 +29,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
   return c;
 }
 
-double powSafe(double base, double e) {
-  if (e == 0) return 1;
-  if (!(base > 0)) return 0;
-  return std::pow(base, e);
-}
 
 } // namespace
 
@@ -236,7 +233,7 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
   // approximated.
   double metal = m.metallicity == 0 && m.metallicityAngular >= 0
                      ? 0.0
-                     : std::clamp(m.metallicity * powSafe(cosV, m.metallicityAngular), 0.0, 1.0);
+                     : std::clamp(m.metallicity * materialPow(cosV, m.metallicityAngular), 0.0, 1.0);
   // Likewise a black specular colour with an exponent in [0, 1e6] (the
   // power of a cosine is then finite) adds nothing.
   const bool specular = !(m.specular == Color{0, 0, 0} && m.brightness >= 0 && m.brightness <= 1e6);
@@ -272,7 +269,7 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
         // below 2^-52 of the light, under the rounding of the sum it would
         // join, and its pow (a few percent of a render) is not computed.
         if (!(m.brightness > 0 && m.brightness * (1 - cosR) > 36)) {
-          double spec = powSafe(cosR, m.brightness);
+          double spec = materialPow(cosR, m.brightness);
           lit = lit + m.specular * tint * spec;
         }
       }
@@ -288,7 +285,7 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
   // which the cutoff drops: it is not computed.)
   if constexpr ((F & kTraceReflection) != 0) {
     if (!(m.reflection == Color{0, 0, 0} && m.angularReflectivity >= 0)) {
-      Color kr = m.reflection * tint * powSafe(1 - cosV, m.angularReflectivity);
+      Color kr = m.reflection * tint * materialPow(1 - cosV, m.angularReflectivity);
       double wr = weight * maxComponent(kr);
       if (wr > kCutoff) {
         Ray r{outside, normalize(reflect(ray.dir, ns))};
