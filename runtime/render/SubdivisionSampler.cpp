@@ -26,6 +26,11 @@ int trailingZeros(uint32_t v, int cap) {
   return std::min(cap, __builtin_ctz(v));
 }
 
+// 2^-level, exactly: a table, neither a division nor a call (ldexp is one)
+// on every point.
+constexpr double kCellSize[kSubdivisionMaxDepth + 1] = {1, 0x1p-1, 0x1p-2, 0x1p-3, 0x1p-4, 0x1p-5, 0x1p-6};
+static_assert(kSubdivisionMaxDepth == 6, "one cell size a level");
+
 // Samples the points of the finest grid: (X, Y) counts 2^depth points a pixel.
 struct PointSampler {
   const CameraModel &camera;
@@ -37,7 +42,7 @@ struct PointSampler {
   Color operator()(uint32_t X, uint32_t Y, uint64_t &rays) const {
     // The coarsest level the point belongs to sets the cell it may move in.
     const int level = depth - std::min(trailingZeros(X, depth), trailingZeros(Y, depth));
-    const double cell = 1.0 / double(1u << level);   // exact, and no call (ldexp is one)
+    const double cell = kCellSize[level];
     PixelSampler ps;
     ps.seed = seed;
     ps.px = X;
@@ -96,8 +101,11 @@ private:
   const Color &at(int i, int j) {
     const size_t k = size_t(j) * side_ + i;
     if (!known_[k]) {
-      if (i % f_ == 0 && j % f_ == 0) {
-        value_[k] = corner_[size_t(tileY_ + j / f_) * cornerWidth_ + size_t(tileX_ + i / f_)];
+      // f_ is 2^depth: masks and shifts, not the divisions of % and / by a
+      // variable (four of them on every point was 4% of a render).
+      const int mask = f_ - 1, shift = sample_.depth;
+      if (((i | j) & mask) == 0) {
+        value_[k] = corner_[size_t(tileY_ + (j >> shift)) * cornerWidth_ + size_t(tileX_ + (i >> shift))];
       } else {
         value_[k] = sample_(X0_ + uint32_t(i), Y0_ + uint32_t(j), *rays_);
         ++traced_;
