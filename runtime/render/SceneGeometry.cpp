@@ -532,6 +532,17 @@ bool SceneGeometry::nearestHere(const Ray &ray, double tMin, double tMax, SceneH
   }
   // The same query as the one-item tree's below, whose box test only filters.
   if (spheresOnly_) return compactSpheres_->CompactSphereNode::intersect(ray, tMin, tMax, hit) || found;
+  if (bounded_.size() <= kDirectItems) {
+    // Each box in the scene's order: of coincident crossings the first item's
+    // stays (strict t < tMax), the rule the tree's walk below keeps too.
+    const Bvh::RaySlabs slabs(ray);
+    for (const GeoNode *n : bounded_)
+      if (slabs.hits(n->bounds, tMin, tMax) && n->intersect(ray, tMin, tMax, hit)) {
+        tMax = hit.t;
+        found = true;
+      }
+    return found;
+  }
   // Coincident surfaces: of crossings at exactly the same t, the unbounded
   // nodes' come first, then the bounded ones' in their order (the scene's),
   // whatever order the tree visits them in. An item before the one found so
@@ -614,6 +625,12 @@ Color SceneGeometry::transmittanceHere(const Ray &ray, double tMin, double tMax)
   // spheres leave it 1 or make it 0.
   if (spheresOnly_ && unboundedOpaque_)
     return compactSpheres_->occluded(ray, tMin, tMax) ? Color{0, 0, 0} : Color{1, 1, 1};
+  if (bounded_.size() <= kDirectItems) {
+    const Bvh::RaySlabs slabs(ray);
+    for (const GeoNode *n : bounded_)
+      if (slabs.hits(n->bounds, tMin, tMax) && visit(*n)) return {0, 0, 0};
+    return t;
+  }
   double far = tMax;
   bool blocked = false;
   bvh_.traverse(ray, tMin, far, [&](uint32_t prim, double &) {

@@ -189,6 +189,11 @@ private:
   Color transmittanceHere(const Ray &ray, double tMin, double tMax) const;
   Color nodeTransmittance(const GeoNode &node, const Ray &ray, double tMin, double tMax) const;
 
+  // Up to this many bounded nodes are box-tested one by one, in order,
+  // without the tree: its walk costs more per ray than it saves on so few
+  // (--aa-depth 1, one thread: glass_mirrors, 7 nodes, -9.5%; whitted -4%).
+  static constexpr size_t kDirectItems = 8;
+
   std::vector<std::unique_ptr<Leaf>> leaves_;
   std::vector<std::unique_ptr<GeoNode>> nodes_;
   std::vector<const GeoNode *> bounded_, unbounded_;

@@ -25,24 +25,25 @@ std::vector<Object> randomSpheres(int n, uint64_t seed, double extent) {
   return out;
 }
 
-} // namespace
-
-TEST(Bvh, NearestHitEqualsBruteForce) {
+// Nearest hits and shadow tests against brute force over every leaf, for a
+// geometry with `boxes` bounded nodes beside the sphere set: a few are tested
+// one by one (SceneGeometry::kDirectItems), more through the tree.
+void checkAgainstBruteForce(int boxes) {
   std::vector<Object> objects = randomSpheres(2000, 1, 10);
-  objects.push_back(box({-3, -3, -3}, 1, 2, 0.5));
+  std::mt19937_64 rng(2 + boxes);
+  std::uniform_real_distribution<double> u(-12, 12), size(0.2, 2);
+  for (int i = 0; i < boxes; ++i) objects.push_back(box({u(rng), u(rng), u(rng)}, size(rng), size(rng), size(rng)));
   objects.push_back(plane({0, 0, -20}, {0, 0.1, 1}));   // unbounded: outside the tree
   SceneGeometry g;
   g.build(objects, {});
-  std::mt19937_64 rng(2);
   std::normal_distribution<double> gauss;
-  std::uniform_real_distribution<double> u(-12, 12);
   int hits = 0;
   for (int k = 0; k < 3000; ++k) {
     Ray ray{{u(rng), u(rng), u(rng)}, normalize(Vec3{gauss(rng), gauss(rng), gauss(rng)})};
+    double tMax = k % 2 ? 1e300 : 8.0;
     SceneHit h;
-    bool got = g.nearest(ray, 0, 1e300, h);
-    // Brute force over every leaf.
-    double best = 1e300;
+    bool got = g.nearest(ray, 0, tMax, h);
+    double best = tMax;
     const Leaf *bestLeaf = nullptr;
     for (const auto &leaf : g.leaves()) {
       Hit lh;
@@ -57,8 +58,17 @@ TEST(Bvh, NearestHitEqualsBruteForce) {
       EXPECT_EQ(h.leaf, bestLeaf) << k;
       ++hits;
     }
+    // Everything is opaque: the segment is blocked exactly when a leaf crosses it.
+    EXPECT_EQ(maxComponent(g.transmittance(ray, 0, tMax)) <= 0, bestLeaf != nullptr) << k;
   }
   EXPECT_GT(hits, 1000);
+}
+
+} // namespace
+
+TEST(Bvh, NearestHitEqualsBruteForce) {
+  checkAgainstBruteForce(1);    // two bounded nodes: the box and the sphere set
+  checkAgainstBruteForce(40);   // forty-one: the tree
 }
 
 TEST(Bvh, HundredThousandSpheresBuildQuickly) {
