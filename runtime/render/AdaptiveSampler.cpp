@@ -122,7 +122,7 @@ void renderAdaptive(const CameraModel &camera, const Integrator &integrator, con
     runTiles(
         width, height, 16, threads,
         [&](const TileRect &r, int worker) {
-          uint64_t &counter = rays[size_t(worker) * 8];
+          uint64_t &counter = rays[rayCounterSlot(worker)];
           PixelSampler sampler;
           sampler.seed = options.seed;
           for (int y = r.y0; y < r.y1; ++y) {

@@ -126,7 +126,7 @@ std::vector<uint8_t> adaptiveDecide(const std::vector<float> &error, int width, 
 std::vector<float> adaptiveEdgeError(const std::vector<Color> &mean, int width, int height, uint32_t samples);
 
 // Renders `image` (already sized) adaptively with options.sppMax and
-// options.adaptiveError. rays[worker * 8] counts the rays of each worker.
+// options.adaptiveError. rays[rayCounterSlot(worker)] counts the rays of each worker.
 // `tick` (may be empty) gets the fraction done.
 void renderAdaptive(const CameraModel &camera, const Integrator &integrator, const RenderOptions &options,
                     int threads, Image &image, std::vector<uint64_t> &rays,

@@ -103,7 +103,7 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
   Integrator integrator(scene, geometry, opts, *variant);
   image = Image(regionWidth, regionHeight);
   const int threads = resolveThreadCount(options.threads);
-  std::vector<uint64_t> rays(size_t(threads) * 8, 0);   // padded against false sharing
+  std::vector<uint64_t> rays(rayCounterSize(threads), 0);   // one line each (rayCounterSlot)
   const int spp = options.spp;
 
   Progress progress(!options.quiet);
@@ -120,7 +120,7 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
   runTiles(
       regionWidth, regionHeight, 16, threads,
       [&](const TileRect &r, int worker) {
-        uint64_t &counter = rays[size_t(worker) * 8];
+        uint64_t &counter = rays[rayCounterSlot(worker)];
         PixelSampler sampler;
         sampler.seed = options.seed;
         for (int y = r.y0 + regionY; y < r.y1 + regionY; ++y) {
@@ -151,7 +151,7 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
     stats->cornerPassSeconds = subdivisionResult.cornerSeconds;
     stats->splitPassSeconds = subdivisionResult.splitSeconds;
     stats->adaptiveRounds = adaptiveResult.rounds;   // 0 unless adaptive
-    for (size_t i = 0; i < rays.size(); i += 8) stats->rays += rays[i];
+    for (int w = 0; w < threads; ++w) stats->rays += rays[rayCounterSlot(w)];
   }
   return true;
 }

@@ -167,7 +167,7 @@ void renderSubdivided(const CameraModel &camera, const Integrator &integrator, c
   runTiles(
       cw, ch, 16, threads,
       [&](const TileRect &r, int worker) {
-        uint64_t &counter = rays[size_t(worker) * 8];
+        uint64_t &counter = rays[rayCounterSlot(worker)];
         for (int y = r.y0; y < r.y1; ++y)
           for (int x = r.x0; x < r.x1; ++x)
             corner[size_t(y) * cw + x] = sample(uint32_t(x0 + x) * f, uint32_t(y0 + y) * f, counter);
@@ -185,7 +185,7 @@ void renderSubdivided(const CameraModel &camera, const Integrator &integrator, c
   runTiles(
       width, height, tileSize, threads,
       [&](const TileRect &r, int worker) {
-        uint64_t &counter = rays[size_t(worker) * 8];
+        uint64_t &counter = rays[rayCounterSlot(worker)];
         std::unique_ptr<TileSquares> &squares = workers[size_t(worker)];
         if (!squares) squares = std::make_unique<TileSquares>(sample, options.aaThreshold, tileSize, corner, cw);
         squares->startTile(r.x0, r.y0, uint32_t(x0 + r.x0) * f, uint32_t(y0 + r.y0) * f);

@@ -5,6 +5,7 @@
 // so the picture is the same for every thread count.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 
 namespace imagin {
@@ -21,5 +22,14 @@ void runTiles(int width, int height, int tileSize, int threads,
               const std::function<void(double fraction)> &tick);
 
 int resolveThreadCount(int requested);
+
+// The render workers' ray counters live in one vector of uint64_t, each in a
+// 64-byte line of its own, with a spare line before the first and after the
+// last: a counter is written on every ray, and its line must not hold anything
+// another thread reads (the vector's block need not start on a line, and the
+// heap's neighbours of a small block are the scene's objects, which every ray
+// reads). Size the vector with rayCounterSize, index it with rayCounterSlot.
+inline size_t rayCounterSlot(int worker) { return size_t(worker + 1) * 8; }
+inline size_t rayCounterSize(int threads) { return size_t(threads + 2) * 8; }
 
 } // namespace imagin
