@@ -25,6 +25,36 @@ std::vector<Object> randomSpheres(int n, uint64_t seed, double extent) {
   return out;
 }
 
+// The nearest leaf crossed with 0 < t < tMax, by brute force over every leaf
+// (the first of equal crossings, as the geometry's rule for ties); its t in best.
+const Leaf *bruteForceNearest(const SceneGeometry &g, const Ray &ray, double tMax, double &best) {
+  best = tMax;
+  const Leaf *bestLeaf = nullptr;
+  for (const auto &leaf : g.leaves()) {
+    Hit lh;
+    if (leaf->shape->intersect(leaf->toObject(ray), 0, best, lh)) {
+      best = lh.t;
+      bestLeaf = leaf.get();
+    }
+  }
+  return bestLeaf;
+}
+
+// Checks the geometry's nearest hit against brute force; returns the leaf hit
+// (null for none).
+const Leaf *checkNearest(const SceneGeometry &g, const Ray &ray, double tMax, int k) {
+  SceneHit h;
+  bool got = g.nearest(ray, 0, tMax, h);
+  double best;
+  const Leaf *bestLeaf = bruteForceNearest(g, ray, tMax, best);
+  EXPECT_EQ(got, bestLeaf != nullptr) << k;
+  if (got && bestLeaf) {
+    EXPECT_EQ(h.t, best) << k;
+    EXPECT_EQ(h.leaf, bestLeaf) << k;
+  }
+  return bestLeaf;
+}
+
 // Nearest hits and shadow tests against brute force over every leaf, for a
 // geometry with `boxes` bounded nodes beside the sphere set: a few are tested
 // one by one (SceneGeometry::kDirectItems), more through the tree.
@@ -41,23 +71,8 @@ void checkAgainstBruteForce(int boxes) {
   for (int k = 0; k < 3000; ++k) {
     Ray ray{{u(rng), u(rng), u(rng)}, normalize(Vec3{gauss(rng), gauss(rng), gauss(rng)})};
     double tMax = k % 2 ? 1e300 : 8.0;
-    SceneHit h;
-    bool got = g.nearest(ray, 0, tMax, h);
-    double best = tMax;
-    const Leaf *bestLeaf = nullptr;
-    for (const auto &leaf : g.leaves()) {
-      Hit lh;
-      if (leaf->shape->intersect(leaf->toObject(ray), 0, best, lh)) {
-        best = lh.t;
-        bestLeaf = leaf.get();
-      }
-    }
-    ASSERT_EQ(got, bestLeaf != nullptr) << k;
-    if (got) {
-      EXPECT_EQ(h.t, best) << k;
-      EXPECT_EQ(h.leaf, bestLeaf) << k;
-      ++hits;
-    }
+    const Leaf *bestLeaf = checkNearest(g, ray, tMax, k);
+    hits += bestLeaf != nullptr;
     // Everything is opaque: the segment is blocked exactly when a leaf crosses it.
     EXPECT_EQ(maxComponent(g.transmittance(ray, 0, tMax)) <= 0, bestLeaf != nullptr) << k;
   }
@@ -140,23 +155,8 @@ TEST(Bvh, WorldPlanesAgreeWithTheirShapes) {
     if (k % 10 == 0) dir.z = 0;   // parallel to the floor
     Ray ray{{u(rng), u(rng), u(rng)}, dir};
     double tMax = k % 3 == 0 ? 1e300 : 5.0;
-    SceneHit h;
-    bool got = g.nearest(ray, 0, tMax, h);
-    double best = tMax;
-    const Leaf *bestLeaf = nullptr;
-    for (const auto &leaf : g.leaves()) {
-      Hit lh;
-      if (leaf->shape->intersect(leaf->toObject(ray), 0, best, lh)) {
-        best = lh.t;
-        bestLeaf = leaf.get();
-      }
-    }
-    ASSERT_EQ(got, bestLeaf != nullptr) << k;
-    if (got) {
-      EXPECT_EQ(h.t, best) << k;
-      EXPECT_EQ(h.leaf, bestLeaf) << k;
-      planeHits += bestLeaf->object == &objects[0] || bestLeaf->object == &objects[1];
-    }
+    const Leaf *bestLeaf = checkNearest(g, ray, tMax, k);
+    if (bestLeaf) planeHits += bestLeaf->object == &objects[0] || bestLeaf->object == &objects[1];
     // Opaque surfaces: the segment is blocked exactly when some leaf crosses it.
     bool shadowed = maxComponent(g.transmittance(ray, 0, tMax)) <= 0;
     EXPECT_EQ(shadowed, bestLeaf != nullptr) << k;
