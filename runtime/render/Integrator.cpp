@@ -2,7 +2,6 @@
 #include "runtime/render/Integrator.h"
 
 #include "runtime/math/MaterialPow.h"
-
 #include "runtime/render/Media.h"
 #include "runtime/render/Optics.h"
 #include "runtime/texture/LocalBase.h"
@@ -28,7 +27,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
     if (!std::isfinite(c[i])) c[i] = 0;
   return c;
 }
-
 
 } // namespace
 
