@@ -17,10 +17,6 @@
 
 namespace imagin {
 
-namespace {
-
-} // namespace
-
 bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const RenderOptions &options,
                      Image &image, std::string &error, RenderStats *stats,
                      const std::function<void(uint32_t, const std::string &)> &warn) {
