@@ -8,6 +8,10 @@
 #include <cstring>
 #include <unistd.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace imagin {
 
 void quantizePngRow(const Image &image, int y, int bits, unsigned char *o) {
@@ -22,10 +26,29 @@ void quantizePngRow(const Image &image, int y, int bits, unsigned char *o) {
         *o++ = (unsigned char)(q >> 8);
         *o++ = (unsigned char)(q & 0xff);
       }
-  } else {
-    for (size_t x = 0; x < n; ++x)
-      for (int k = 0; k < 3; ++k) *o++ = (unsigned char)quantize(row[x][k], 8);
+    return;
   }
+  // The row's channels as one array of doubles, eight at a time: quantize()'s
+  // operations in SSE2 (maxpd(v, 0) is `v > 0 ? v : 0`, NaN included, and
+  // minpd(c, 1) is `c < 1 ? c : 1`; the conversion truncates), so the bytes are
+  // the scalar loop's. It was a fifth of writing a picture.
+  static_assert(sizeof(Color) == 3 * sizeof(double), "a row of colours is an array of doubles");
+  const double *v = reinterpret_cast<const double *>(row);
+  const size_t count = 3 * n;
+  size_t i = 0;
+#if defined(__SSE2__)
+  const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), levels = _mm_set1_pd(255.0), half = _mm_set1_pd(0.5);
+  auto two = [&](size_t at) {
+    __m128d c = _mm_min_pd(_mm_max_pd(_mm_loadu_pd(v + at), zero), one);
+    return _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(c, levels), half));   // two int32 in the low half
+  };
+  for (; i + 8 <= count; i += 8) {
+    __m128i a = _mm_unpacklo_epi64(two(i), two(i + 2)), b = _mm_unpacklo_epi64(two(i + 4), two(i + 6));
+    __m128i bytes = _mm_packus_epi16(_mm_packs_epi32(a, b), _mm_setzero_si128());   // 0..255 each
+    _mm_storel_epi64(reinterpret_cast<__m128i *>(o + i), bytes);
+  }
+#endif
+  for (; i < count; ++i) o[i] = (unsigned char)quantize(v[i], 8);
 }
 
 static bool isBmpPath(const std::string &path) {

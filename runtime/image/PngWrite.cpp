@@ -5,12 +5,16 @@
 // machines, a third of a quick render's whole command. Here the rows are cut
 // into strips of a fixed height; each strip is filtered and deflated on its
 // own (on any of `threads` workers) into a raw deflate stream ending on a
-// byte boundary (Z_SYNC_FLUSH), and the strips are joined, as pigz joins its
-// blocks, into one zlib stream whose Adler-32 is combined from theirs. The
-// strip height, the filter choice and the level depend on nothing but the
-// picture, so the file's bytes are the same for every thread count.
+// byte boundary, and the strips are joined, as pigz joins its blocks, into
+// one zlib stream whose Adler-32 is combined from theirs. The deflate encoder
+// is the project's own (Deflate.h: matches at the distance of a byte, a pixel
+// and two pixels, one Huffman block a strip): on the bench scenes' pictures
+// three times faster than zlib's level 1 was, for files 0.5-10% smaller. The strip height, the filter choice
+// and the encoding depend on nothing but the picture, so the file's bytes
+// are the same for every thread count.
 #include "runtime/image/Image.h"
 
+#include "runtime/image/Deflate.h"
 #include "runtime/image/FilePtr.h"
 #include "runtime/image/PngFilters.h"
 
@@ -30,16 +34,10 @@ namespace imagin {
 
 namespace {
 
-// 32 rows: enough data per strip that starting a fresh dictionary costs
-// under 1% of the size, and 15 strips at 640x480 to balance two workers.
+// 32 rows: enough data per strip that starting fresh codes and no matches
+// into the strip before cost under 1% of the size, and 15 strips at 640x480
+// to balance two workers.
 constexpr int kStripRows = 32;
-// Per-row filters, then zlib level 1: on six pictures of the bench scenes
-// (640x480) 5-13% less time than level 2 for files 0.3-7% larger (level 2 was
-// 8% larger than libpng's level 6, five times faster). Z_RLE (matches at
-// distance 1 only) was faster still, but a synthetic gradient, whose filtered
-// rows repeat with a period of a pixel, came out three times larger.
-constexpr int kDeflateLevel = 1;
-constexpr int kDeflateStrategy = Z_DEFAULT_STRATEGY;
 
 void appendBigEndian32(std::vector<unsigned char> &out, uint32_t v) {
   out.push_back((unsigned char)(v >> 24));
@@ -65,19 +63,8 @@ struct Strip {
   bool ok = false;
 };
 
-struct DeflateStream {
-  z_stream z{};
-  bool ready = false;
-  DeflateStream() {
-    ready = deflateInit2(&z, kDeflateLevel, Z_DEFLATED, -15, 8, kDeflateStrategy) == Z_OK;
-  }
-  ~DeflateStream() {
-    if (ready) deflateEnd(&z);
-  }
-};
-
 // Filters rows [y0, y1) and deflates them; the last strip ends the stream.
-void encodeStrip(const Image &image, int bits, int y0, int y1, bool last, DeflateStream &stream, Strip &strip) {
+void encodeStrip(const Image &image, int bits, int y0, int y1, bool last, Strip &strip) {
   const size_t rowBytes = size_t(image.width) * 3 * size_t(bits / 8);
   const int bpp = 3 * (bits / 8);
   std::vector<unsigned char> prev(rowBytes, 0), cur(rowBytes), scratch(rowBytes);
@@ -93,29 +80,16 @@ void encodeStrip(const Image &image, int bits, int y0, int y1, bool last, Deflat
   strip.rawBytes = raw.size();
   strip.adler = adler32(adler32(0L, Z_NULL, 0), raw.data(), uInt(raw.size()));
 
-  z_stream &z = stream.z;
-  if (!stream.ready || deflateReset(&z) != Z_OK) return;
-  // Room for the whole strip, the flush's empty stored block and slack.
-  strip.deflated.resize(deflateBound(&z, uLong(raw.size())) + 64);
-  z.next_in = raw.data();
-  z.avail_in = uInt(raw.size());
-  z.next_out = strip.deflated.data();
-  z.avail_out = uInt(strip.deflated.size());
-  const int flush = last ? Z_FINISH : Z_SYNC_FLUSH;
-  for (;;) {
-    int rc = deflate(&z, flush);
-    if (rc == Z_STREAM_ERROR) return;
-    if (last ? rc == Z_STREAM_END : (z.avail_in == 0 && z.avail_out > 0)) break;
-    if (z.avail_out == 0) {   // deflateBound is an upper bound; grow anyway rather than fail
-      size_t used = strip.deflated.size();
-      strip.deflated.resize(used * 2);
-      z.next_out = strip.deflated.data() + used;
-      z.avail_out = uInt(strip.deflated.size() - used);
-    } else if (rc == Z_BUF_ERROR) {
-      return;
-    }
-  }
-  strip.deflated.resize(strip.deflated.size() - z.avail_out);
+  // Matches at a byte's distance (runs), a pixel's and two pixels' (a
+  // gradient's filtered bytes repeat with a period of a pixel or two). The row
+  // above, tried too, made the bench scenes' pictures 2-5% larger: its
+  // distance's extra bits cost more than its matches saved.
+  deflate::Distances distances;
+  distances.values[0] = 1;
+  distances.values[1] = bpp;
+  distances.values[2] = 2 * bpp;
+  distances.count = 3;
+  deflate::encode(raw.data(), raw.size(), distances, last, strip.deflated);
   strip.ok = true;
 }
 
@@ -133,10 +107,9 @@ bool writePng(const Image &image, const std::string &path, int requestedBits, st
   std::vector<Strip> strips(static_cast<size_t>(stripCount));
   std::atomic<int> next{0};
   auto work = [&] {
-    DeflateStream stream;
     for (int i; (i = next.fetch_add(1)) < stripCount;) {
       int y0 = i * kStripRows, y1 = std::min(h, y0 + kStripRows);
-      encodeStrip(image, bits, y0, y1, i == stripCount - 1, stream, strips[size_t(i)]);
+      encodeStrip(image, bits, y0, y1, i == stripCount - 1, strips[size_t(i)]);
     }
   };
   const int workers = std::clamp(threads, 1, stripCount);
@@ -147,7 +120,10 @@ bool writePng(const Image &image, const std::string &path, int requestedBits, st
     for (std::thread &t : pool) t.join();
   }
 
+  size_t total = 64;
+  for (const Strip &s : strips) total += s.deflated.size() + 12;
   std::vector<unsigned char> out;
+  out.reserve(total);
   static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   out.insert(out.end(), signature, signature + 8);
   std::vector<unsigned char> header;
@@ -156,8 +132,8 @@ bool writePng(const Image &image, const std::string &path, int requestedBits, st
   header.insert(header.end(), {(unsigned char)bits, 2 /* RGB */, 0, 0, 0 /* not interlaced */});
   appendChunk(out, "IHDR", header.data(), header.size());
 
-  // The zlib header: deflate, 32 KiB window, the "fastest" level (what zlib
-  // itself writes for level 1); (CMF*256+FLG) % 31 == 0.
+  // The zlib header: deflate, 32 KiB window, the "fastest" level (FLEVEL is
+  // informative only); (CMF*256+FLG) % 31 == 0.
   const unsigned char zlibHeader[2] = {0x78, 0x01};
   appendChunk(out, "IDAT", zlibHeader, 2);
   uLong adler = 0;

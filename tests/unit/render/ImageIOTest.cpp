@@ -36,6 +36,34 @@ TEST(ImageIO, QuantizeHasNoTransferCurve) {
   EXPECT_EQ(quantize(NAN, 8), 0);
 }
 
+// The writer's row quantisation (eight channels at a time in SSE2) gives
+// quantize()'s bytes: for NaN, infinities, signed zeros, values outside
+// [0, 1], and values on either side of every rounding boundary, at every
+// position of the vector loop and its scalar tail.
+TEST(ImageIO, RowQuantisationIsQuantizes) {
+  std::vector<double> values = {NAN, -NAN, INFINITY, -INFINITY, 0.0, -0.0, 1.0, -1e-300, 1e-300, 2.0, -3.0,
+                                std::nextafter(1.0, 0.0), std::nextafter(1.0, 2.0)};
+  for (int level = 0; level < 255; ++level) {
+    double edge = (level + 0.5) / 255.0;
+    values.push_back(std::nextafter(edge, 0.0));
+    values.push_back(edge);
+    values.push_back(std::nextafter(edge, 1.0));
+  }
+  for (int width : {1, 2, 3, 5, 11, 301}) {
+    Image img(width, 1);
+    std::vector<unsigned char> row(size_t(width) * 3);
+    for (size_t start = 0; start < values.size(); start += size_t(width) * 3) {
+      for (int x = 0; x < width; ++x)
+        for (int k = 0; k < 3; ++k) img.at(x, 0)[k] = values[(start + size_t(x) * 3 + size_t(k)) % values.size()];
+      quantizePngRow(img, 0, 8, row.data());
+      for (int x = 0; x < width; ++x)
+        for (int k = 0; k < 3; ++k)
+          ASSERT_EQ(row[size_t(x) * 3 + size_t(k)], quantize(img.at(x, 0)[k], 8))
+              << "value " << img.at(x, 0)[k] << " at channel " << x * 3 + k << " of " << width * 3;
+    }
+  }
+}
+
 TEST(ImageIO, PngRoundTrip8And16) {
   Image img = pattern(37, 21);
   for (int bits : {8, 16}) {
