@@ -44,6 +44,9 @@ bool CameraModel::setup(const Camera &c, int width, int height, std::string &err
   halfHeight_ = halfWidth_ * double(height) / double(width);
   if (projection_ == Projection::Fisheye) radius90_ = 0.5 * std::sqrt(double(width) * width + double(height) * height);
   else radius90_ = 0.5 * std::fmin(width, height);
+  filmCorner_ = forward_ * focal_ - right_ * halfWidth_ + up_ * halfHeight_;
+  filmStepX_ = right_ * (2 * halfWidth_ / double(width));
+  filmStepY_ = up_ * (-2 * halfHeight_ / double(height));
   lensRadius_ = c.aperture > 0 ? c.focal * c.aperture / 2 : 0;
   focus_ = c.focus ? *c.focus : length(view);
   if (!(focus_ > 0)) focus_ = length(view);
@@ -53,9 +56,9 @@ bool CameraModel::setup(const Camera &c, int width, int height, std::string &err
 bool CameraModel::primaryRay(double px, double py, Sample2 lens, Ray &ray) const {
   Vec3 dir;
   if (projection_ == Projection::Perspective) {
-    double x = (px / width_ * 2 - 1) * halfWidth_;
-    double y = (1 - py / height_ * 2) * halfHeight_;
-    dir = forward_ * focal_ + right_ * x + up_ * y;
+    // forward focal + right x + up y, with x = (2 px / width - 1) halfWidth
+    // and y = (1 - 2 py / height) halfHeight.
+    dir = filmCorner_ + filmStepX_ * px + filmStepY_ * py;
   } else {
     double x = px - width_ / 2, y = height_ / 2 - py;
     double r = std::sqrt(x * x + y * y);

@@ -43,6 +43,10 @@ private:
   double halfWidth_ = 0, halfHeight_ = 0, focal_ = 1;   // image plane (perspective)
   double width_ = 1, height_ = 1, radius90_ = 1;        // pixels; radius for 90 degrees (fisheyes)
   double lensRadius_ = 0, focus_ = 1;
+  // The perspective film: the direction through the picture's top-left corner
+  // and its steps a pixel right and down, so a primary ray costs multiplies
+  // and adds, not the two divisions of px / width and py / height.
+  Vec3 filmCorner_, filmStepX_, filmStepY_;
 };
 
 } // namespace imagin
