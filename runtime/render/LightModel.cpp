@@ -36,6 +36,7 @@ LightModel::LightModel(const Light &light) : light_(light) {
     axis_ = -normalize(light.direction);
     soft_ = light.dimension > 0;
     cosCone_ = std::cos(rad(std::clamp(light.dimension, 0.0, 180.0) / 2));
+    coneFrame_ = frameAround(axis_);
     break;
   case Light::Kind::Ambient: break;
   }
@@ -66,7 +67,7 @@ bool LightModel::sample(Vec3 p, Sample2 s, LightSample &out) const {
   if (l.kind == Light::Kind::Ambient) return false;
   if (l.kind == Light::Kind::Distant) {
     Vec3 dir = axis_;
-    if (soft_) dir = normalize(frameAround(axis_).toWorld(squareToCone(s, cosCone_)));
+    if (soft_) dir = normalize(coneFrame_.toWorld(squareToCone(s, cosCone_)));
     out = {dir, std::numeric_limits<double>::infinity(), l.color * l.intensity};
     return true;
   }

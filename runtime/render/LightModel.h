@@ -11,6 +11,7 @@
 //    light covers a cone of directions of that apparent diameter in degrees.
 #pragma once
 
+#include "runtime/math/Frame.h"
 #include "runtime/math/LowDiscrepancy.h"
 #include "runtime/scene/Scene.h"
 
@@ -41,6 +42,7 @@ private:
   Vec3 axis_;          // spot axis (unit); distant: unit direction towards the light
   double cosOpening_ = 1, cosFalloff_ = 1, openingRad_ = 0, falloffRad_ = 0;
   double cosCone_ = 1; // distant soft: cosine of the half apparent angle
+  Frame coneFrame_;    // distant soft: the cone's frame around axis_, made once, not per sample
   bool soft_ = false;
 };
 

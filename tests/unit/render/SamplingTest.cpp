@@ -2,9 +2,12 @@
 // faster convergence than independent random samples.
 #include "runtime/math/Hash.h"
 #include "runtime/math/LowDiscrepancy.h"
+#include "runtime/math/Sampling.h"
+#include "runtime/math/SinCosSmall.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <set>
@@ -105,5 +108,62 @@ TEST(Sampling, InlineFormsEqualTheirDefinitions) {
     uint32_t i = owenByDefinition(v, hash32(seed, 0x5bd1e995u));
     EXPECT_EQ(s.x, owenByDefinition(reverseByBits(i), hash32(seed, 1)) / 4294967296.0);
     EXPECT_EQ(s.y, owenByDefinition(sobolDim1ByDirections(i), hash32(seed, 2)) / 4294967296.0);
+  }
+}
+
+// sinCosSmall, the maps' sine and cosine on [-pi/4, pi/4], against the C
+// library's (correctly rounded to within an ulp) on a fine grid and the
+// interval's ends: within three units of 2^-53.
+TEST(Sampling, SmallAngleSineAndCosineMatchTheLibrary) {
+  constexpr double kPiOver4 = 0.78539816339744830962;
+  double worstSin = 0, worstCos = 0;
+  const int n = 200000;
+  for (int i = -n; i <= n; ++i) {
+    double t = kPiOver4 * i / n, s, c;
+    sinCosSmall(t, s, c);
+    worstSin = std::max(worstSin, std::fabs(s - std::sin(t)));
+    worstCos = std::max(worstCos, std::fabs(c - std::cos(t)));
+  }
+  for (double t : {1e-300, -1e-300, 0.0, -0.0, 1e-9, std::nextafter(kPiOver4, 0.0)}) {
+    double s, c;
+    sinCosSmall(t, s, c);
+    worstSin = std::max(worstSin, std::fabs(s - std::sin(t)));
+    worstCos = std::max(worstCos, std::fabs(c - std::cos(t)));
+  }
+  EXPECT_LE(worstSin, 3 * 0x1p-53);
+  EXPECT_LE(worstCos, 3 * 0x1p-53);
+  double s, c;
+  sinCosSmall(0.0, s, c);
+  EXPECT_EQ(s, 0.0);
+  EXPECT_EQ(c, 1.0);
+}
+
+// The disk and cone maps give the points of their textbook forms (with the
+// library's sine and cosine) to rounding, for random samples and for samples
+// on the boundaries of their cases: the square's diagonals and the quarter
+// turns of the cone's angle.
+TEST(Sampling, DiskAndConeMapsAreTheirDefinitions) {
+  constexpr double kPi = 3.14159265358979323846;
+  std::mt19937 rng(3);
+  std::vector<Sample2> samples;
+  for (int i = 0; i < 20000; ++i) samples.push_back({(rng() >> 5) * 0x1p-27, (rng() >> 5) * 0x1p-27});
+  for (double q = 0; q < 1; q += 0.0625) samples.push_back({q, q}), samples.push_back({q, 1 - q}), samples.push_back({0.3, q});
+  samples.push_back({0.5, 0.5});
+  for (const Sample2 &p : samples) {
+    double dx, dy;
+    squareToDisk(p, dx, dy);
+    double a = 2 * p.x - 1, b = 2 * p.y - 1, r, phi;
+    if (a == 0 && b == 0) r = 0, phi = 0;
+    else if (std::fabs(a) > std::fabs(b)) r = a, phi = kPi / 4 * (b / a);
+    else r = b, phi = kPi / 2 - kPi / 4 * (a / b);
+    EXPECT_NEAR(dx, r * std::cos(phi), 1e-15) << p.x << " " << p.y;
+    EXPECT_NEAR(dy, r * std::sin(phi), 1e-15) << p.x << " " << p.y;
+    for (double cosMax : {0.0, 0.5, 0.999}) {
+      Vec3 d = squareToCone(p, cosMax);
+      double z = 1 - p.x * (1 - cosMax), rr = std::sqrt(std::max(0.0, 1 - z * z)), ang = 2 * kPi * p.y;
+      EXPECT_NEAR(d.x, rr * std::cos(ang), 1e-15) << p.y;
+      EXPECT_NEAR(d.y, rr * std::sin(ang), 1e-15) << p.y;
+      EXPECT_EQ(d.z, z);
+    }
   }
 }
