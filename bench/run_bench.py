@@ -174,15 +174,6 @@ def run_figures(stats):
                 mean_spp=stats.get("samples_per_pixel"))
 
 
-def stat_lookup(stats, *keys):
-    """The first stat whose name contains one of keys (in order)."""
-    for key in keys:
-        for name, value in stats.items():
-            if key in name:
-                return value
-    return None
-
-
 # ---------------------------------------------------------------- tools
 
 
@@ -952,13 +943,13 @@ class Bench:
                                 timeout=self.args.timeout * 4)
             if not self.product(tiny, "scaling %d spheres (1x1)" % (side * side)):
                 continue
-            stats = parse_stats(r.stdout + r.stderr)
+            fig = run_figures(parse_stats(r.stdout + r.stderr))
             w, h = self.args.size
-            render = stat_lookup(stats, "render")
+            render = fig["render_s"]
             if render is None and r.wall - tiny.wall > 0.02 * r.wall + 0.005:
                 render = r.wall - tiny.wall
             self.scaling.append(dict(objects=side * side, wall_s=r.wall, startup_s=tiny.wall,
-                                     render_s=render, bvh_s=stat_lookup(stats, "bvh", "build"),
+                                     render_s=render, bvh_s=fig["bvh_s"],
                                      ns_per_primary=render / (w * h) * 1e9 if render else None,
                                      peak_rss_mb=r.maxrss_kb / 1024.0,
                                      bytes_per_object=None))

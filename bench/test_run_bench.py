@@ -266,8 +266,8 @@ class ParseStats(unittest.TestCase):
         self.assertAlmostEqual(stats["bvh_build"], 0.0003)
         self.assertEqual(stats["rays"], 1200)
         self.assertAlmostEqual(stats["rays_s"], 3.5e6)
-        self.assertEqual(run_bench.stat_lookup(stats, "bvh", "build"), 0.0003)
-        self.assertIsNone(run_bench.stat_lookup(stats, "codegen"))
+        self.assertEqual(run_bench.run_figures(stats)["bvh_s"], 0.0003)
+        self.assertIsNone(run_bench.run_figures(stats)["codegen_s"])
 
     def test_reads_the_products_report(self):
         # The lines of `imaginc --jit --stats` from the scene cache (runtime/exe/StatsReport.h).
