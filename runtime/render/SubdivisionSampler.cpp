@@ -10,6 +10,10 @@
 #include <cmath>
 #include <memory>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace imagin {
 
 namespace {
@@ -38,6 +42,7 @@ struct PointSampler {
   uint64_t seed;
   int depth;
   double scale;   // 2^-depth: the finest grid's step in pixels
+  uint64_t seedHash = mix64(seed);   // the jitter hash's first step, the same for every point
 
   Color operator()(uint32_t X, uint32_t Y, uint64_t &rays) const {
     // The coarsest level the point belongs to sets the cell it may move in.
@@ -52,7 +57,7 @@ struct PointSampler {
     // Sobol' stream is that too, at four times the hashing). Its own tag
     // keeps it apart from the chain that seeds the point's lens and light
     // streams, whose first step is the same (seed, point) hash.
-    const uint64_t h = hashCombine(hashCombine(mix64(seed), (uint64_t(Y) << 32) | X), kJitterTag);
+    const uint64_t h = hashCombine(hashCombine(seedHash, (uint64_t(Y) << 32) | X), kJitterTag);
     const Sample2 j{double(uint32_t(h >> 32)) * 0x1p-32, double(uint32_t(h)) * 0x1p-32};
     const double fx = X * scale + (j.x - 0.5) * cell * kSubdivisionJitter;
     const double fy = Y * scale + (j.y - 0.5) * cell * kSubdivisionJitter;
@@ -98,18 +103,18 @@ public:
   }
 
 private:
+  // The value at finest-grid point (i, j) of the tile. Pixel corners come
+  // from the first pass as they are; other points are traced once for the
+  // tile and remembered. (f_ is 2^depth: masks and shifts, not the divisions
+  // of % and / by a variable, four of them on every point 4% of a render.)
   const Color &at(int i, int j) {
+    const int mask = f_ - 1, shift = sample_.depth;
+    if (((i | j) & mask) == 0)
+      return corner_[size_t(tileY_ + (j >> shift)) * cornerWidth_ + size_t(tileX_ + (i >> shift))];
     const size_t k = size_t(j) * side_ + i;
     if (!known_[k]) {
-      // f_ is 2^depth: masks and shifts, not the divisions of % and / by a
-      // variable (four of them on every point was 4% of a render).
-      const int mask = f_ - 1, shift = sample_.depth;
-      if (((i | j) & mask) == 0) {
-        value_[k] = corner_[size_t(tileY_ + (j >> shift)) * cornerWidth_ + size_t(tileX_ + (i >> shift))];
-      } else {
-        value_[k] = sample_(X0_ + uint32_t(i), Y0_ + uint32_t(j), *rays_);
-        ++traced_;
-      }
+      value_[k] = sample_(X0_ + uint32_t(i), Y0_ + uint32_t(j), *rays_);
+      ++traced_;
       known_[k] = 1;
       touched_.push_back(k);
     }
@@ -142,6 +147,30 @@ private:
 } // namespace
 
 double subdivisionContrast(const Color &a, const Color &b, const Color &c, const Color &d) {
+#if defined(__SSE2__)
+  // displayedValue() two channels at a time (x and y in one register, z in
+  // another's low lane): |v| < inf is false for NaN and the infinities, which
+  // show as 0; maxpd(v, 0) then minpd(., 1) clamps. The values are finite from
+  // there on, so the max and min of SSE2 are std::max and std::min: the
+  // result is the scalar definition's, bit for bit (it is called for every
+  // pixel of the second pass).
+  const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), inf = _mm_set1_pd(INFINITY);
+  const __m128d magnitude = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
+  auto shown = [&](__m128d v) {
+    __m128d finite = _mm_cmplt_pd(_mm_and_pd(v, magnitude), inf);
+    return _mm_and_pd(finite, _mm_min_pd(_mm_max_pd(v, zero), one));
+  };
+  const __m128d axy = shown(_mm_loadu_pd(&a.x)), bxy = shown(_mm_loadu_pd(&b.x)), cxy = shown(_mm_loadu_pd(&c.x)),
+                dxy = shown(_mm_loadu_pd(&d.x));
+  const __m128d az = shown(_mm_load_sd(&a.z)), bz = shown(_mm_load_sd(&b.z)), cz = shown(_mm_load_sd(&c.z)),
+                dz = shown(_mm_load_sd(&d.z));
+  const __m128d wxy = _mm_sub_pd(_mm_max_pd(_mm_max_pd(axy, bxy), _mm_max_pd(cxy, dxy)),
+                                 _mm_min_pd(_mm_min_pd(axy, bxy), _mm_min_pd(cxy, dxy)));
+  const __m128d wz = _mm_sub_sd(_mm_max_sd(_mm_max_sd(az, bz), _mm_max_sd(cz, dz)),
+                                _mm_min_sd(_mm_min_sd(az, bz), _mm_min_sd(cz, dz)));
+  const __m128d widest = _mm_max_sd(_mm_max_sd(wxy, _mm_unpackhi_pd(wxy, wxy)), wz);
+  return _mm_cvtsd_f64(widest);
+#else
   double widest = 0;
   for (int k = 0; k < 3; ++k) {
     double va = displayedValue(a[k]), vb = displayedValue(b[k]), vc = displayedValue(c[k]), vd = displayedValue(d[k]);
@@ -150,6 +179,7 @@ double subdivisionContrast(const Color &a, const Color &b, const Color &c, const
     widest = std::max(widest, hi - lo);
   }
   return widest;
+#endif
 }
 
 void renderSubdivided(const CameraModel &camera, const Integrator &integrator, const RenderOptions &options,

@@ -35,6 +35,38 @@ TEST(SubdivisionContrast, LargestDisplayedDifferenceOfAChannel) {
               0.2, 1e-12);
 }
 
+// The contrast (two channels at a time in SSE2) is its definition, bit for
+// bit, on values in and around [0, 1], infinities and NaNs in every position.
+TEST(SubdivisionContrast, EqualsItsDefinition) {
+  auto definition = [](const Color (&q)[4]) {
+    double widest = 0;
+    for (int k = 0; k < 3; ++k) {
+      double hi = 0, lo = 1;
+      for (const Color &c : q) {
+        hi = std::max(hi, displayedValue(c[k]));
+        lo = std::min(lo, displayedValue(c[k]));
+      }
+      widest = std::max(widest, hi - lo);
+    }
+    return widest;
+  };
+  const double specials[] = {NAN, INFINITY, -INFINITY, -0.0, 0.0, 1.0, 1.5, -0.25, 0x1p-1074};
+  uint64_t state = 12345;
+  auto next = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return state >> 11;
+  };
+  for (int trial = 0; trial < 200000; ++trial) {
+    Color q[4];
+    for (Color &c : q)
+      for (int k = 0; k < 3; ++k) {
+        uint64_t r = next();
+        c[k] = r % 16 == 0 ? specials[(r >> 8) % 9] : double(r % 1000003) / 1000003.0 * 1.4 - 0.2;
+      }
+    ASSERT_EQ(subdivisionContrast(q[0], q[1], q[2], q[3]), definition(q)) << "trial " << trial;
+  }
+}
+
 TEST(SubdivisionRender, AFlatPictureTakesOneSharedSampleAPixel) {
   Scene s = adaptive_test::flatScene();
   RenderOptions o;
