@@ -16,13 +16,13 @@ void Shape::crossings(const Ray &ray, HitList &out) const {
 }
 
 Vec3 projectOntoPlane(Vec3 p, Vec3 n, double offset) {
-  for (int axis = 0; axis < 3; ++axis) {
-    int a = (axis + 1) % 3, b = (axis + 2) % 3;
-    if (n[a] == 0 && n[b] == 0 && std::fabs(n[axis]) == 1) {
-      p[axis] = offset * n[axis];   // n[axis] = +-1: offset / n[axis], exactly
-      return p;
-    }
-  }
+  // An axis-aligned plane (n = +-e_axis) gets its coordinate set exactly:
+  // n[axis] = +-1, so offset * n[axis] is offset / n[axis]. The three cases
+  // written out (a loop over the axes with % 3 and Vec3's operator[] was 1.5%
+  // of a textures render, called for every floor hit).
+  if (n.x == 0 && n.y == 0 && std::fabs(n.z) == 1) return {p.x, p.y, offset * n.z};
+  if (n.y == 0 && n.z == 0 && std::fabs(n.x) == 1) return {offset * n.x, p.y, p.z};
+  if (n.z == 0 && n.x == 0 && std::fabs(n.y) == 1) return {p.x, offset * n.y, p.z};
   Vec3 q = p - n * (dot(n, p) - offset);
   return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) ? q : p;
 }
