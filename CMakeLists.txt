@@ -19,7 +19,11 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 # No fast-math anywhere: the evaluator, the JIT and render executables must agree bit for bit.
-add_compile_options(-Wall -Wextra -Wno-unused-parameter -fno-fast-math -ffp-contract=off)
+# -fno-math-errno changes no result (nothing reads errno after a math call; the
+# generated code already treats the math functions as free of side effects): it
+# lets sqrt be one instruction, not a test and a call for negative operands, at
+# every normalisation of the tracer.
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -fno-fast-math -ffp-contract=off -fno-math-errno)
 
 # Link with lld when it is there (much faster than bfd for LLVM).
 if(EXISTS /usr/lib/llvm-19/bin/ld.lld)

@@ -79,14 +79,15 @@ bool LightModel::sample(Vec3 p, Sample2 s, LightSample &out) const {
     intensity *= spotFactor(-toCenter);
     if (!(intensity > 0)) return false;
   }
-  Vec3 target = l.location;
-  if (soft_) {
-    // The disk the sphere presents to p (its silhouette, for p well outside it).
-    double dx, dy;
-    squareToDisk(s, dx, dy);
-    Frame f = frameAround(toCenter / dCenter);
-    target = l.location + (f.x * dx + f.y * dy) * l.dimension;
+  if (!soft_) {   // the centre is the target: its distance is known
+    out = {toCenter / dCenter, dCenter, l.color * intensity};
+    return true;
   }
+  // The disk the sphere presents to p (its silhouette, for p well outside it).
+  double dx, dy;
+  squareToDisk(s, dx, dy);
+  Frame f = frameAround(toCenter / dCenter);
+  Vec3 target = l.location + (f.x * dx + f.y * dy) * l.dimension;
   Vec3 d = target - p;
   double dist = length(d);
   if (!(dist > 0)) return false;
