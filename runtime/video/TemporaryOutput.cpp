@@ -25,7 +25,10 @@ struct Slot {
   std::atomic<int> state{Free};
   char path[kMaxPath];
 };
-Slot gSlots[kSlots];
+// Constant-initialised (all zero: Free), so it stays untouched .bss until a
+// slot is used; a dynamic initialiser wrote each slot's state at start-up,
+// 64 pages touched by every run of imaginc.
+constinit Slot gSlots[kSlots];
 
 const int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 struct sigaction gPrevious[3];
