@@ -71,16 +71,38 @@ struct PointSampler {
   }
 };
 
+// The first pass's values at the pixel corners, (W + 1) x (H + 1) of them,
+// in storage that is not cleared first: every corner is written once by the
+// first pass before the second reads it. (A vector of Color would set all
+// 7 MB of a 640x480 picture's corners to zero on one thread before the
+// parallel pass wrote them again; the first touch of those pages was then
+// serial too.)
+class CornerGrid {
+public:
+  CornerGrid(int width, int height) : width_(size_t(width)), values_(new double[3 * size_t(width) * size_t(height)]) {}
+  void set(size_t x, size_t y, const Color &c) {
+    double *v = &values_[3 * (y * width_ + x)];
+    v[0] = c.x, v[1] = c.y, v[2] = c.z;
+  }
+  Color at(size_t x, size_t y) const {
+    const double *v = &values_[3 * (y * width_ + x)];
+    return {v[0], v[1], v[2]};
+  }
+
+private:
+  size_t width_;
+  std::unique_ptr<double[]> values_;   // new double[]: left uninitialised
+};
+
 // The squares of one tile's pixels. The points of the finest grid are
 // remembered for the whole tile while it is computed: a midpoint on the side
 // shared by two pixels (or two squares) is traced once. Pixel corners come
 // from the first pass.
 class TileSquares {
 public:
-  TileSquares(const PointSampler &sample, double threshold, int tileSize, const std::vector<Color> &corner,
-              int cornerWidth)
+  TileSquares(const PointSampler &sample, double threshold, int tileSize, const CornerGrid &corner)
       : sample_(sample), threshold_(threshold), f_(1 << sample.depth), side_(tileSize * f_ + 1),
-        value_(size_t(side_) * side_), known_(size_t(side_) * side_, 0), corner_(corner), cornerWidth_(cornerWidth) {}
+        value_(size_t(side_) * side_), known_(size_t(side_) * side_, 0), corner_(corner) {}
 
   // Starts a tile whose top-left pixel is (x, y) of the region, at the
   // finest-grid point (X, Y) of the picture.
@@ -107,10 +129,9 @@ private:
   // from the first pass as they are; other points are traced once for the
   // tile and remembered. (f_ is 2^depth: masks and shifts, not the divisions
   // of % and / by a variable, four of them on every point 4% of a render.)
-  const Color &at(int i, int j) {
+  Color at(int i, int j) {
     const int mask = f_ - 1, shift = sample_.depth;
-    if (((i | j) & mask) == 0)
-      return corner_[size_t(tileY_ + (j >> shift)) * cornerWidth_ + size_t(tileX_ + (i >> shift))];
+    if (((i | j) & mask) == 0) return corner_.at(size_t(tileX_ + (i >> shift)), size_t(tileY_ + (j >> shift)));
     const size_t k = size_t(j) * side_ + i;
     if (!known_[k]) {
       value_[k] = sample_(X0_ + uint32_t(i), Y0_ + uint32_t(j), *rays_);
@@ -137,8 +158,7 @@ private:
   std::vector<Color> value_;
   std::vector<uint8_t> known_;
   std::vector<size_t> touched_;
-  const std::vector<Color> &corner_;
-  int cornerWidth_;
+  const CornerGrid &corner_;
   int tileX_ = 0, tileY_ = 0;
   uint32_t X0_ = 0, Y0_ = 0, traced_ = 0;
   uint64_t *rays_ = nullptr;
@@ -193,14 +213,14 @@ void renderSubdivided(const CameraModel &camera, const Integrator &integrator, c
 
   // Pass 1: the pixel corners, each shared by up to four pixels.
   const auto cornerStart = std::chrono::steady_clock::now();
-  std::vector<Color> corner(size_t(cw) * ch);
+  CornerGrid corner(cw, ch);
   runTiles(
       cw, ch, 16, threads,
       [&](const TileRect &r, int worker) {
         uint64_t &counter = rays[rayCounterSlot(worker)];
         for (int y = r.y0; y < r.y1; ++y)
           for (int x = r.x0; x < r.x1; ++x)
-            corner[size_t(y) * cw + x] = sample(uint32_t(x0 + x) * f, uint32_t(y0 + y) * f, counter);
+            corner.set(size_t(x), size_t(y), sample(uint32_t(x0 + x) * f, uint32_t(y0 + y) * f, counter));
       },
       tick ? std::function<void(double)>([&](double t) { tick(0.5 * t); }) : std::function<void(double)>());
 
@@ -217,7 +237,7 @@ void renderSubdivided(const CameraModel &camera, const Integrator &integrator, c
       [&](const TileRect &r, int worker) {
         uint64_t &counter = rays[rayCounterSlot(worker)];
         std::unique_ptr<TileSquares> &squares = workers[size_t(worker)];
-        if (!squares) squares = std::make_unique<TileSquares>(sample, options.aaThreshold, tileSize, corner, cw);
+        if (!squares) squares = std::make_unique<TileSquares>(sample, options.aaThreshold, tileSize, corner);
         squares->startTile(r.x0, r.y0, uint32_t(x0 + r.x0) * f, uint32_t(y0 + r.y0) * f);
         for (int y = r.y0; y < r.y1; ++y) {
           for (int x = r.x0; x < r.x1; ++x) {

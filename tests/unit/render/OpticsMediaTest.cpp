@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 using namespace imagin;
 
@@ -96,4 +98,57 @@ TEST(Lights, FadeLawAndSpotFalloff) {
   spot.interpolation = Interpolation::Cosine;
   LightModel c(spot);
   EXPECT_NEAR(c.spotFactor(dirAt(12.5)), (1 + std::cos(3.14159265358979323846 / 4)) / 2, 1e-12);
+}
+
+// What a shadow ray is aimed at: a hard point light's centre (the unit
+// direction and distance to it, the faded radiance); a soft one's disk of
+// radius `dimension` facing the lit point; a soft distant light's cone of
+// half-angle dimension / 2 around the direction towards it.
+TEST(Lights, SamplesAimAtTheLightsExtent) {
+  Light point;
+  point.kind = Light::Kind::Punctual;
+  point.location = {1, 2, 5};
+  point.color = {1, 0.5, 0.25};
+  point.intensity = 2;
+  point.fadeDistance = 3;
+  point.fadePower = 1;
+  const Vec3 p{0.5, -1, 0.25};
+  LightSample s;
+  ASSERT_TRUE(LightModel(point).sample(p, {0.3, 0.7}, s));
+  const Vec3 toCenter = point.location - p;
+  EXPECT_NEAR(length(s.toLight), 1, 1e-15);
+  EXPECT_NEAR(s.distance, length(toCenter), 1e-15);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(s.toLight[k], toCenter[k] / length(toCenter), 1e-15);
+  const double faded = LightModel::fade(2, length(toCenter), 3, 1);
+  EXPECT_NEAR(s.radiance.y, 0.5 * faded, 1e-15);
+
+  point.dimension = 0.4;
+  LightModel soft(point);
+  ASSERT_TRUE(soft.isSoft());
+  std::mt19937 rng(9);
+  for (int i = 0; i < 1000; ++i) {
+    Sample2 u{(rng() >> 8) * 0x1p-24, (rng() >> 8) * 0x1p-24};
+    ASSERT_TRUE(soft.sample(p, u, s));
+    const Vec3 target = p + s.toLight * s.distance;
+    const Vec3 off = target - point.location;
+    EXPECT_LE(length(off), 0.4 + 1e-12);                                     // on the disk
+    EXPECT_NEAR(dot(off, toCenter / length(toCenter)), 0, 1e-12);            // facing p
+  }
+
+  Light sun;
+  sun.kind = Light::Kind::Distant;
+  sun.direction = {0.3, -0.2, -1};
+  sun.dimension = 10;   // degrees across
+  LightModel cone(sun);
+  const Vec3 axis = -normalize(sun.direction);
+  const double cosHalf = std::cos(5 * 3.14159265358979323846 / 180);
+  double widest = 1;
+  for (int i = 0; i < 1000; ++i) {
+    Sample2 u{(rng() >> 8) * 0x1p-24, (rng() >> 8) * 0x1p-24};
+    ASSERT_TRUE(cone.sample(p, u, s));
+    EXPECT_NEAR(length(s.toLight), 1, 1e-15);
+    EXPECT_GE(dot(s.toLight, axis), cosHalf - 1e-12);
+    widest = std::min(widest, dot(s.toLight, axis));
+  }
+  EXPECT_LT(widest, 1 - 0.9 * (1 - cosHalf));   // the samples reach the cone's rim
 }
