@@ -33,8 +33,7 @@ constexpr uint8_t kCodeLengthOrder[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 
 constexpr std::array<uint8_t, kMaxMatch + 1> makeLengthCodes() {
   std::array<uint8_t, kMaxMatch + 1> code{};
   for (int c = 0; c < 29; ++c) {
-    int end = c == 28 ? 259 : kLengthBase[c + 1];
-    if (c == 27) end = 258;   // 258 has a code of its own
+    const int end = c == 28 ? 259 : kLengthBase[c + 1];   // 258 has a code of its own, 28
     for (int len = kLengthBase[c]; len < end; ++len) code[size_t(len)] = uint8_t(c);
   }
   return code;

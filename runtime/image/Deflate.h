@@ -5,14 +5,16 @@
 // it. What compresses filtered image rows is repetition at short distances:
 // runs of one byte (flat regions, whose filtered bytes are zero) and runs of
 // one pixel (a gradient, whose Sub-filtered bytes repeat with the pixel's
-// period). This encoder looks for those only: at each byte it measures the
-// match at each of a few given distances (a byte, a pixel) and takes the
-// longest, greedily; everything else is a literal. One block with its own
-// Huffman codes (length-limited, canonical) covers the whole input. On the
-// bench scenes' pictures (640x480) the output is 0.5-10% smaller than zlib
-// level 1's, in 1.6-3.5 ms against 8-10 (one thread); the unit tests bound its
-// size against zlib's on inputs of several kinds. A match at a far distance
-// must be longer (its distance's extra bits cost more).
+// period). This encoder looks for those only, at a few given distances (the
+// PNG writer gives a byte, a pixel and two pixels): sixteen bytes at a time
+// it finds where four bytes repeat at one of them, measures the match there
+// at each and takes the longest, greedily; everything else is a literal. One
+// block with its own Huffman codes (length-limited, canonical) covers the
+// whole input. On the bench scenes' pictures (640x480) the output is 0.5-10%
+// smaller than zlib level 1's, in 1.6-3.5 ms against 8-10 (one thread); the
+// unit tests bound its size against zlib's on inputs of several kinds. A
+// match at a far distance must be longer (its distance's extra bits cost
+// more).
 //
 // Several encodings can be joined into one stream, as the PNG writer joins
 // its strips: an encoding that is not the last ends with an empty stored
