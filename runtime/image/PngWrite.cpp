@@ -9,7 +9,8 @@
 // one zlib stream whose Adler-32 is combined from theirs. The deflate encoder
 // is the project's own (Deflate.h: matches at the distance of a byte, a pixel
 // and two pixels, one Huffman block a strip): on the bench scenes' pictures
-// three times faster than zlib's level 1 was, for files 0.5-10% smaller. The strip height, the filter choice
+// three times faster than zlib's level 1 was, for files 0.5-10% smaller. It
+// cannot fail, so neither can a strip. The strip height, the filter choice
 // and the encoding depend on nothing but the picture, so the file's bytes
 // are the same for every thread count.
 #include "runtime/image/Image.h"
@@ -60,7 +61,6 @@ struct Strip {
   std::vector<unsigned char> deflated;
   uLong adler = 1;
   size_t rawBytes = 0;
-  bool ok = false;
 };
 
 // Filters rows [y0, y1) and deflates them; the last strip ends the stream.
@@ -90,7 +90,6 @@ void encodeStrip(const Image &image, int bits, int y0, int y1, bool last, Strip 
   distances.values[2] = 2 * bpp;
   distances.count = 3;
   deflate::encode(raw.data(), raw.size(), distances, last, strip.deflated);
-  strip.ok = true;
 }
 
 } // namespace
@@ -139,10 +138,6 @@ bool writePng(const Image &image, const std::string &path, int requestedBits, st
   uLong adler = 0;
   for (size_t i = 0; i < strips.size(); ++i) {
     const Strip &s = strips[i];
-    if (!s.ok) {
-      error = "cannot write '" + path + "': PNG compression failed";
-      return false;
-    }
     adler = i == 0 ? s.adler : adler32_combine(adler, s.adler, z_off_t(s.rawBytes));
     appendChunk(out, "IDAT", s.deflated.data(), s.deflated.size());
   }

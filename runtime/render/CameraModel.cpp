@@ -39,14 +39,13 @@ bool CameraModel::setup(const Camera &c, int width, int height, std::string &err
   projection_ = c.projection;
   width_ = width;
   height_ = height;
-  focal_ = c.focal;
-  halfWidth_ = c.diameter / 2;
-  halfHeight_ = halfWidth_ * double(height) / double(width);
+  // The perspective image plane: at distance focal, diameter across.
+  const double halfWidth = c.diameter / 2, halfHeight = halfWidth * double(height) / double(width);
   if (projection_ == Projection::Fisheye) radius90_ = 0.5 * std::sqrt(double(width) * width + double(height) * height);
   else radius90_ = 0.5 * std::fmin(width, height);
-  filmCorner_ = forward_ * focal_ - right_ * halfWidth_ + up_ * halfHeight_;
-  filmStepX_ = right_ * (2 * halfWidth_ / double(width));
-  filmStepY_ = up_ * (-2 * halfHeight_ / double(height));
+  filmCorner_ = forward_ * c.focal - right_ * halfWidth + up_ * halfHeight;
+  filmStepX_ = right_ * (2 * halfWidth / double(width));
+  filmStepY_ = up_ * (-2 * halfHeight / double(height));
   lensRadius_ = c.aperture > 0 ? c.focal * c.aperture / 2 : 0;
   focus_ = c.focus ? *c.focus : length(view);
   if (!(focus_ > 0)) focus_ = length(view);

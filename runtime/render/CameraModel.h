@@ -40,7 +40,6 @@ public:
 private:
   Vec3 location_, forward_, right_, up_;
   Projection projection_ = Projection::Perspective;
-  double halfWidth_ = 0, halfHeight_ = 0, focal_ = 1;   // image plane (perspective)
   double width_ = 1, height_ = 1, radius90_ = 1;        // pixels; radius for 90 degrees (fisheyes)
   double lensRadius_ = 0, focus_ = 1;
   // The perspective film: the direction through the picture's top-left corner
