@@ -353,18 +353,48 @@ def povray_own_seconds(text):
     return sum(v for name, v in parts.items() if name not in ("Parse", "Bounding"))
 
 
+def time_error_front(points):
+    """points: [(time, error)] of one mode's rungs, in any order. Returns the
+    rungs no faster rung beats on error, sorted by time: the least error the
+    mode was measured to reach within each time. A rung that a faster (or
+    equally fast) rung matches or beats on error says nothing about the
+    time the target needs, whatever its place in the ladder."""
+    pts = sorted((t, e) for t, e in points if t and t > 0 and e is not None and e >= 0)
+    front = []
+    for t, e in pts:
+        if not front or e < front[-1][1]:
+            if front and front[-1][0] == t:
+                front[-1] = (t, e)
+            else:
+                front.append((t, e))
+    return front
+
+
 def time_to_reach(points, target):
-    """points: [(time, error)] in the order of the ladder. Returns (time,
-    how) for the first crossing of `target`, interpolated in log-log between
-    the rungs around it; extrapolated along the last two rungs (a power law)
-    when the ladder never gets there. how: 'measured', 'interpolated',
-    'extrapolated' or None.
+    """points: [(time, error)] of one mode's rungs. Returns (time, how) for
+    the first crossing of `target` along the mode's time-error front
+    (time_error_front), interpolated in log-log between the fastest rung
+    that reaches it and the front's rung before (a faster rung that misses);
+    extrapolated along the front's last two rungs (a power law) when no rung
+    gets there. how: 'measured', 'interpolated', 'extrapolated' or None.
 
     The adaptive and subdivision ladders are ordered by their settings, not
-    by time, and a rung may take longer than the next one. Where the rung
-    before the crossing took at least as long as the crossing rung, a line
-    between them would say the target costs more than a run that measured
-    reaching it: the crossing rung's own time is the answer then."""
+    by time or error: a rung may take longer than the next one and reach
+    less. Read in the ladder's order, the crossing would be interpolated
+    from whichever rung happens to come before it, though a faster one may
+    have measured a lower error (time_to_reach_in_order, the reading
+    before)."""
+    return time_to_reach_in_order(time_error_front(points), target)
+
+
+def time_to_reach_in_order(points, target):
+    """points: [(time, error)] in the order of the ladder. Returns (time,
+    how) for the first crossing of `target` in that order, interpolated in
+    log-log between the rungs around it; extrapolated along the last two
+    rungs when the ladder never gets there. Where the rung before the
+    crossing took at least as long as the crossing rung, the crossing rung's
+    own time is the answer. On a time-error front (times rising, errors
+    falling) this is time_to_reach."""
     pts = [(t, e) for t, e in points if t and t > 0 and e is not None and e >= 0]
     if not pts:
         return None, None
@@ -844,8 +874,8 @@ class Bench:
                         if row["scene"] == scene["name"] and row["mode"] == mode
                         and (row["width"], row["height"]) == tuple(size)]
 
-            def reach(mode, points):
-                t, how = time_to_reach(points, RACE_TARGET_RMSE)
+            def reach(mode, points, crossing=time_to_reach):
+                t, how = crossing(points, RACE_TARGET_RMSE)
                 return mode, t, how
 
             # Each mode's ladder: (mode, its points as whole commands, the
@@ -854,9 +884,9 @@ class Bench:
             # cached compiled scene, script, scene and BVH build), POV-Ray's
             # trace time from its own statistics (its front end's waits
             # overlap its work, so subtracting its 1x1 command would take too
-            # much off). The subdivision ladder goes through time_to_reach in
-            # its own order, like the adaptive one (rows are added in ladder
-            # order).
+            # much off). Each ladder is read along its time-error front
+            # (time_to_reach); entry["in_order"] keeps the reading in ladder
+            # order (rows are added in ladder order), printed beside it.
             info = self.compile_info.get(scene["name"], {})
             starts = dict(jit=info.get("jit_startup_s"), exe=info.get("exe_startup_s"), povray=pov_start)
             ladders = {}
@@ -869,6 +899,8 @@ class Bench:
             ladders["povray_adaptive"] = ("adaptive", pov_adaptive, pov_adaptive_own)
             entry = race_entry(scene["name"], {k: reach(mode, whole) for k, (mode, whole, _) in ladders.items()})
             entry["net"] = race_entry(scene["name"], {k: reach(mode, net) for k, (mode, _, net) in ladders.items()})
+            entry["in_order"] = race_entry(scene["name"], {k: reach(mode, whole, time_to_reach_in_order)
+                                                           for k, (mode, whole, _) in ladders.items()})
             entry["starts"] = starts
             self.race.append(entry)
             print("  race %s" % race_line(entry), flush=True)
@@ -1148,8 +1180,10 @@ class Bench:
                     if k in m else "-" for k in keys)))
             add("")
             add("Times are whole commands (imaginc --jit: compiling included; the executable: rendering only; "
-                "POV-Ray: parsing included)%s, interpolated in log-log between the ladder's rungs "
-                "(extrapolated along the last two when the ladder stops short). Uniform: imaginc --spp %s, "
+                "POV-Ray: parsing included)%s, interpolated in log-log along each mode's time-error front "
+                "(its rungs sorted by time, less those a faster rung beats on error: the fastest rung that reaches "
+                "the target and the front's rung before it), extrapolated along the front's last two rungs when "
+                "none gets there. Uniform: imaginc --spp %s, "
                 "POV-Ray +A0.0 +AM1 grids %s. Adaptive, one setting for every scene: imaginc --spp-min %d "
                 "--spp-max %d --error E for E in %s; POV-Ray +AM2 +A%g +J, recursion depth +R in %s. "
                 "Subdivision, one setting for every scene: imaginc --aa-depth D --aa-threshold T "
@@ -1186,6 +1220,20 @@ class Bench:
                     "is not subtracted: its statistics are used instead. imaginc's times still include writing "
                     "the picture. The ratios of this table compare sampling and tracing; the issue's target is "
                     "stated on whole commands, the table before.")
+            ordered = [r for r in self.race if r.get("in_order")]
+            if ordered:
+                add("")
+                add("The same rungs read in each ladder's order instead (the first rung to reach RMSE %.2f and the "
+                    "rung listed before it, however their times compare; the benchmark's reading until session 13, "
+                    "which ignores a faster rung of lower error listed earlier):" % RACE_TARGET_RMSE)
+                add("")
+                add("| scene | imaginc --jit s | executable s | POV-Ray s | POV-Ray / imaginc --jit | POV-Ray / executable |")
+                add("| --- | ---: | ---: | ---: | ---: | ---: |")
+                for r in ordered:
+                    o = r["in_order"]
+                    add("| %s | %s | %s | %s | %s | %s |" % (r["scene"], fmt(o["imaginc"][1], 3), fmt(o["exe"][1], 3),
+                                                           fmt(o["povray"][1], 3), fmt(o["ratio"], 3),
+                                                           fmt(o.get("exe_ratio"), 3)))
         if self.scaling:
             add("")
             add("## Time per ray against object count (1 spp, %dx%d)" % tuple(self.args.size))

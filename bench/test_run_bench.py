@@ -3,6 +3,7 @@
 reading a compiler breakdown, the time to reach an error, and the race's
 sampling modes (each renderer's uniform and adaptive ladders, imaginc's
 subdivision ladder, the best of them), and --repeat keeping the fastest run."""
+import math
 import os
 import sys
 import tempfile
@@ -33,10 +34,31 @@ class TimeToReach(unittest.TestCase):
         # less than 1:0.1. A line from a slower miss to a faster hit would put
         # the target above a time measured reaching it (here 1.5 s).
         self.assertEqual(run_bench.time_to_reach([(2.0, 0.02), (1.5, 0.008)], 0.01), (1.5, "measured"))
-        # The crossing is still the first in ladder order, as for the adaptive ladder.
-        t, how = run_bench.time_to_reach([(1.0, 0.02), (4.0, 0.005), (2.0, 0.004)], 0.01)
+        self.assertEqual(run_bench.time_to_reach_in_order([(2.0, 0.02), (1.5, 0.008)], 0.01), (1.5, "measured"))
+
+    def test_the_front_drops_rungs_a_faster_one_beats(self):
+        # (4, 0.005) is beaten by (2, 0.004): sorted by time the front is
+        # (1, 0.02), (2, 0.004), and equal times keep the lower error.
+        self.assertEqual(run_bench.time_error_front([(1.0, 0.02), (4.0, 0.005), (2.0, 0.004)]),
+                         [(1.0, 0.02), (2.0, 0.004)])
+        self.assertEqual(run_bench.time_error_front([(0.13, 0.0115), (0.13, 0.0102), (0.16, 0.0093), (0.2, None)]),
+                         [(0.13, 0.0102), (0.16, 0.0093)])
+        self.assertEqual(run_bench.time_error_front([(1, 0.01), (2, 0.01)]), [(1, 0.01)])
+
+    def test_the_crossing_is_on_the_front_not_in_ladder_order(self):
+        pts = [(1.0, 0.02), (4.0, 0.005), (2.0, 0.004)]
+        # Along the front: between (1, 0.02) and (2, 0.004), at 2^(ln 2 / ln 5).
+        t, how = run_bench.time_to_reach(pts, 0.01)
+        self.assertEqual(how, "interpolated")
+        self.assertAlmostEqual(t, 2 ** (math.log(2) / math.log(5)), places=9)
+        # In ladder order: the first rung to get there, 4 s, and the one listed before it.
+        t, how = run_bench.time_to_reach_in_order(pts, 0.01)
         self.assertEqual(how, "interpolated")
         self.assertAlmostEqual(t, 2.0, places=9)
+        # A rung listed later that is faster and misses still bounds the crossing from below.
+        t, how = run_bench.time_to_reach([(0.16, 0.0093), (0.13, 0.0102), (0.13, 0.0115)], 0.01)
+        self.assertEqual(how, "interpolated")
+        self.assertTrue(0.13 < t < 0.16)
 
     def test_no_convergence_gives_nothing(self):
         self.assertEqual(run_bench.time_to_reach([(1, 0.05), (4, 0.06)], 0.01), (None, None))
