@@ -13,6 +13,17 @@ endforeach()
 target_link_libraries(imaginc PRIVATE -Wl,--whole-archive ${whole_archives} -Wl,--no-whole-archive
                       ${driver_libs} ${CMAKE_DL_LIBS})
 set_target_properties(imaginc PROPERTIES ENABLE_EXPORTS ON)
+# Every command starts the process, and most of a quick render's fixed cost is
+# that start: on the benchmark machine a page fault is slow, and the dynamic
+# loader's faults for libstdc++ (mapping it, relocating against it) were about
+# 2 ms of the 12 ms of a cached `--jit` at 1x1. So the C++ runtime is linked in
+# statically, and its symbols are kept out of the exports: the back end and
+# LLVM, when a command opens them, bind to libstdc++.so as they were built to,
+# not to this copy (two copies that never mix: objects crossing between them
+# are allocated and freed through malloc either way). Not position-independent:
+# no relocations of the executable's own pointers at start (another 0.5 ms).
+target_link_options(imaginc PRIVATE -static-libstdc++ -static-libgcc -no-pie
+                    "LINKER:--exclude-libs,libstdc++.a:libsupc++.a:libgcc.a:libgcc_eh.a")
 add_dependencies(imaginc imaginc_backend)
 target_compile_definitions(imaginc PRIVATE
   IMAGINC_SOURCE_INCLUDE_DIR="${CMAKE_SOURCE_DIR}/include"
