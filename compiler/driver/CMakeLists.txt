@@ -13,10 +13,10 @@ endforeach()
 target_link_libraries(imaginc PRIVATE -Wl,--whole-archive ${whole_archives} -Wl,--no-whole-archive
                       ${driver_libs} ${CMAKE_DL_LIBS})
 set_target_properties(imaginc PROPERTIES ENABLE_EXPORTS ON)
-# Every command starts the process, and most of a quick render's fixed cost is
-# that start: on the benchmark machine a page fault is slow, and the dynamic
-# loader's faults for libstdc++ (mapping it, relocating against it) were about
-# 2 ms of the 12 ms of a cached `--jit` at 1x1. So the C++ runtime is linked in
+# Every command starts the process, and a page fault is slow on the benchmark
+# machine: the dynamic loader's work for libstdc++ (mapping it, relocating
+# against it) cost 0.5-2 ms of the 12 ms of a cached `--jit` at 1x1 (medians
+# of interleaved runs, by the machine's mood). So the C++ runtime is linked in
 # statically, and its symbols are kept out of the exports: the back end and
 # LLVM, when a command opens them, bind to libstdc++.so as they were built to,
 # not to this copy (two copies that never mix: objects crossing between them
