@@ -27,7 +27,8 @@ private:
   Token lexNumber(uint32_t start);
   Token lexString(uint32_t start);
   Token make(TokenKind kind, uint32_t start, uint32_t end);
-  SourceRange rangeOf(uint32_t start, uint32_t end) const;
+  SourceRange rangeOf(uint32_t start, uint32_t end);
+  SourceLoc locate(uint32_t offset);
   void reportInvalidBytes(uint32_t start);
 
   const SourceManager &sources_;
@@ -36,6 +37,9 @@ private:
   std::string_view text_;   // the whole file
   uint32_t pos_;
   uint32_t end_;
+  // The line of the last position located (an index into the file's line
+  // starts): tokens come in order, so the next one is on it or a few lines on.
+  size_t line_ = 0;
   std::deque<Token> ahead_;
 };
 

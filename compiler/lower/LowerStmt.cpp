@@ -440,7 +440,7 @@ ir::LocId Lowerer::loc(SourceRange r) {
     }
   }
   if (length == 0) length = 1;
-  auto key = std::make_tuple(it->second, r.begin.line, r.begin.column, length);
+  const LocKey key{it->second, r.begin.line, r.begin.column, length};
   auto found = locIndex_.find(key);
   if (found != locIndex_.end()) return found->second;
   ir::LocId id = m_.addLocation(ir::Location{it->second, r.begin.line, r.begin.column, length});

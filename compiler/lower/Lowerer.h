@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <vector>
 
 namespace imagin::lower {
@@ -124,7 +125,23 @@ private:
   ir::Module &m_;
   SymbolTable symbols_;
   std::map<FileId, uint32_t> fileIndex_;
-  std::map<std::tuple<uint32_t, uint32_t, uint32_t, uint32_t>, ir::LocId> locIndex_;
+  // The location already added for (file, line, column, length): hashed, as
+  // every node lowered asks (an ordered map of tuples was a tenth of lowering
+  // a file of 650 declarations).
+  struct LocKey {
+    uint32_t file, line, column, length;
+    bool operator==(const LocKey &) const = default;
+  };
+  struct LocKeyHash {
+    size_t operator()(const LocKey &k) const {
+      // splitmix64's finaliser over the four fields.
+      uint64_t h = ((uint64_t(k.file) << 32) | k.line) * 0x9e3779b97f4a7c15ull ^ ((uint64_t(k.column) << 32) | k.length);
+      h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ull;
+      h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
+      return size_t(h ^ (h >> 31));
+    }
+  };
+  std::unordered_map<LocKey, ir::LocId, LocKeyHash> locIndex_;
   // What is being declared right now (its name is not visible in its own body).
   std::string declaring_;
   unsigned userFunctions_ = 0;
