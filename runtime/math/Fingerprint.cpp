@@ -10,22 +10,30 @@ namespace imagin {
 void Fingerprint::add(const void *data, size_t n) {
   const unsigned char *p = static_cast<const unsigned char *>(data);
   length_ += n;
-  while (n > 0 && pendingCount_ > 0) {
-    pending_[pendingCount_++] = *p++;
-    --n;
-    if (pendingCount_ == 8) {
-      uint64_t w;
-      std::memcpy(&w, pending_, 8);
-      word(w);
-      pendingCount_ = 0;
-    }
+  // A partial word waiting: filled by one copy, not byte by byte. (After a
+  // string whose length is not a multiple of 8 every later word arrives out
+  // of step, and a byte loop there was most of a module's fingerprint.)
+  if (pendingCount_ > 0) {
+    const size_t take = n < 8 - pendingCount_ ? n : 8 - pendingCount_;
+    std::memcpy(pending_ + pendingCount_, p, take);
+    pendingCount_ += unsigned(take);
+    p += take;
+    n -= take;
+    if (pendingCount_ < 8) return;
+    uint64_t w;
+    std::memcpy(&w, pending_, 8);
+    word(w);
+    pendingCount_ = 0;
   }
   for (; n >= 8; n -= 8, p += 8) {
     uint64_t w;
     std::memcpy(&w, p, 8);
     word(w);
   }
-  while (n-- > 0) pending_[pendingCount_++] = *p++;
+  if (n > 0) {
+    std::memcpy(pending_, p, n);
+    pendingCount_ = unsigned(n);
+  }
 }
 
 std::string Fingerprint::hex() const {

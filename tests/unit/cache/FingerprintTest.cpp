@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <string>
 
@@ -60,4 +61,32 @@ TEST(Fingerprint, WordsAndDoublesAreTheirBits) {
   c.addU64(0);
   EXPECT_NE(a.hex(), b.hex());
   EXPECT_EQ(a.hex(), c.hex());
+}
+
+// Pieces of every length from 1 to 11 bytes, each followed by a word that
+// then arrives out of step with the lanes: the print is the stream's, and the
+// one the byte-at-a-time implementation before gave (the scene cache's keys
+// did not change when the pending word began to be filled by copies).
+TEST(Fingerprint, OutOfStepWordsKeepTheStreamsPrint) {
+  std::string data;
+  for (int i = 0; i < 300; ++i) data.push_back(char(i * 37 + 11));
+  Fingerprint pieces, stream;
+  std::string bytes;
+  size_t at = 0;
+  for (int k = 0; at < data.size(); ++k) {
+    size_t n = std::min<size_t>(1 + (k * 5) % 11, data.size() - at);
+    pieces.add(data.data() + at, n);
+    bytes.append(data, at, n);
+    at += n;
+    uint64_t w = 0x0123456789abcdefull * uint64_t(k + 1);
+    pieces.addU64(w);
+    bytes.append(reinterpret_cast<const char *>(&w), 8);
+  }
+  pieces.add(std::string_view("Snow.r"));
+  uint64_t six = 6;
+  bytes.append(reinterpret_cast<const char *>(&six), 8);
+  bytes += "Snow.r";
+  stream.add(bytes.data(), bytes.size());
+  EXPECT_EQ(pieces.hex(), stream.hex());
+  EXPECT_EQ(pieces.hex(), "5f937fa8e1bdb8591dab2c1804b9680a");
 }
