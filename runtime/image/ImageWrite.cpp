@@ -1,5 +1,6 @@
 // Quantisation and atomic writing.
 #include "runtime/image/Image.h"
+#include "runtime/image/PngStrips.h"
 
 #include <cctype>
 #include <cerrno>
@@ -58,13 +59,16 @@ static bool isBmpPath(const std::string &path) {
   return ext == ".bmp";
 }
 
-bool writeImage(const Image &image, const std::string &path, int pngBits, std::string &error,
-                int threads) {
+namespace {
+
+// Writes through `writeTo` to a temporary file beside `path`, then renames it
+// over `path`: a reader never sees half a picture, and a failure leaves
+// whatever was there.
+template <class WriteTo> bool writeAtomically(const std::string &path, std::string &error, WriteTo writeTo) {
   // The temporary name keeps the picture's extension first so that it matches
   // the repository's ignore pattern (*.png.tmp*).
   std::string tmp = path + ".tmp" + std::to_string(getpid());
-  bool ok = isBmpPath(path) ? writeBmp(image, tmp, error) : writePng(image, tmp, pngBits, error, threads);
-  if (!ok) {
+  if (!writeTo(tmp)) {
     std::remove(tmp.c_str());
     return false;
   }
@@ -74,6 +78,21 @@ bool writeImage(const Image &image, const std::string &path, int pngBits, std::s
     return false;
   }
   return true;
+}
+
+} // namespace
+
+bool writeImage(const Image &image, const std::string &path, int pngBits, std::string &error,
+                int threads) {
+  return writeAtomically(path, error, [&](const std::string &tmp) {
+    return isBmpPath(path) ? writeBmp(image, tmp, error) : writePng(image, tmp, pngBits, error, threads);
+  });
+}
+
+bool isPngPath(const std::string &path) { return !isBmpPath(path); }
+
+bool writePngStrips(PngStrips &strips, const std::string &path, std::string &error, int threads) {
+  return writeAtomically(path, error, [&](const std::string &tmp) { return strips.write(tmp, error, threads); });
 }
 
 } // namespace imagin

@@ -12,7 +12,12 @@
 // three times faster than zlib's level 1 was, for files 0.5-10% smaller. It
 // cannot fail, so neither can a strip. The strip height, the filter choice
 // and the encoding depend on nothing but the picture, so the file's bytes
-// are the same for every thread count.
+// are the same for every thread count, and for strips encoded by the render
+// workers as their rows were finished (PngStrips.h): after a 640x480 render
+// that leaves about 1 ms of the writer's 4.4 ms, the rest having been done
+// between tiles (which adds about 3 ms of work to the two busy cores).
+#include "runtime/image/PngStrips.h"
+
 #include "runtime/image/Image.h"
 
 #include "runtime/image/Deflate.h"
@@ -28,6 +33,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -94,30 +100,92 @@ void encodeStrip(const Image &image, int bits, int y0, int y1, bool last, Strip 
 
 } // namespace
 
-bool writePng(const Image &image, const std::string &path, int requestedBits, std::string &error,
-              int threads) {
-  const int bits = requestedBits == 16 ? 16 : 8;
-  const int w = image.width, h = image.height;
+struct PngStrips::Impl {
+  const Image &image;
+  int width, height, bits, stripCount;
+  std::vector<Strip> strips;
+  std::mutex mutex;                  // guards rowDone and claimed
+  std::vector<uint8_t> rowDone;      // by row: reported final
+  std::vector<uint8_t> claimed;      // by strip: encoded, or being encoded
+  std::atomic<int> encoded{0};
+
+  Impl(const Image &im, int w, int h, int b)
+      : image(im), width(w), height(h), bits(b == 16 ? 16 : 8),
+        stripCount(h > 0 ? (h + kStripRows - 1) / kStripRows : 0), strips(size_t(stripCount)),
+        rowDone(size_t(std::max(h, 0)), 0), claimed(size_t(stripCount), 0) {}
+
+  void encode(int i) {
+    const int y0 = i * kStripRows, y1 = std::min(height, y0 + kStripRows);
+    encodeStrip(image, bits, y0, y1, i == stripCount - 1, strips[size_t(i)]);
+    encoded.fetch_add(1, std::memory_order_relaxed);
+  }
+
+  // Under the mutex: whether strip i's rows and the row above it are final.
+  bool ready(int i) const {
+    const int from = std::max(0, i * kStripRows - 1), to = std::min(height, (i + 1) * kStripRows);
+    for (int y = from; y < to; ++y)
+      if (!rowDone[size_t(y)]) return false;
+    return true;
+  }
+};
+
+PngStrips::PngStrips(const Image &image, int width, int height, int bits)
+    : impl_(std::make_unique<Impl>(image, width, height, bits)) {}
+
+PngStrips::~PngStrips() = default;
+
+int PngStrips::encodedStrips() const { return impl_->encoded.load(); }
+
+void PngStrips::rowsFinal(int y0, int y1) {
+  Impl &m = *impl_;
+  y0 = std::max(y0, 0);
+  y1 = std::min(y1, m.height);
+  if (y0 >= y1) return;
+  // The strips these rows complete: those holding them, and the one whose
+  // row above is the last of them. (Marking and claiming under one lock: a
+  // strip whose rows two threads finish at once is seen ready by the second.)
+  std::vector<int> mine;
+  {
+    std::lock_guard<std::mutex> lock(m.mutex);
+    for (int y = y0; y < y1; ++y) m.rowDone[size_t(y)] = 1;
+    const int last = std::min(m.stripCount - 1, y1 / kStripRows);
+    for (int i = y0 / kStripRows; i <= last; ++i)
+      if (!m.claimed[size_t(i)] && m.ready(i)) {
+        m.claimed[size_t(i)] = 1;
+        mine.push_back(i);
+      }
+  }
+  for (int i : mine) m.encode(i);
+}
+
+bool PngStrips::write(const std::string &path, std::string &error, int threads) {
+  Impl &m = *impl_;
+  const Image &image = m.image;
+  const int w = m.width, h = m.height, bits = m.bits;
   if (w <= 0 || h <= 0) {
     error = "cannot write '" + path + "': the picture is empty";
     return false;
   }
-  const int stripCount = (h + kStripRows - 1) / kStripRows;
-  std::vector<Strip> strips(static_cast<size_t>(stripCount));
-  std::atomic<int> next{0};
+  if (image.width != w || image.height != h) {
+    error = "cannot write '" + path + "': the picture is not of the size its strips were set up for";
+    return false;
+  }
+  // What the render did not encode: every row is final now.
+  std::vector<int> left;
+  for (int i = 0; i < m.stripCount; ++i)
+    if (!m.claimed[size_t(i)]) left.push_back(i);
+  std::atomic<size_t> next{0};
   auto work = [&] {
-    for (int i; (i = next.fetch_add(1)) < stripCount;) {
-      int y0 = i * kStripRows, y1 = std::min(h, y0 + kStripRows);
-      encodeStrip(image, bits, y0, y1, i == stripCount - 1, strips[size_t(i)]);
-    }
+    for (size_t k; (k = next.fetch_add(1)) < left.size();) m.encode(left[k]);
   };
-  const int workers = std::clamp(threads, 1, stripCount);
+  const int workers = std::clamp(threads, 1, std::max<int>(1, int(left.size())));
   {
     std::vector<std::thread> pool;
     for (int t = 1; t < workers; ++t) pool.emplace_back(work);
     work();
     for (std::thread &t : pool) t.join();
   }
+  const std::vector<Strip> &strips = m.strips;
 
   size_t total = 64;
   for (const Strip &s : strips) total += s.deflated.size() + 12;
@@ -156,6 +224,11 @@ bool writePng(const Image &image, const std::string &path, int requestedBits, st
     return false;
   }
   return true;
+}
+
+bool writePng(const Image &image, const std::string &path, int requestedBits, std::string &error,
+              int threads) {
+  return PngStrips(image, image.width, image.height, requestedBits).write(path, error, threads);
 }
 
 } // namespace imagin

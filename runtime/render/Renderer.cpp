@@ -1,6 +1,7 @@
 // render(): geometry, cameras, tiles, picture.
 #include "runtime/render/Renderer.h"
 
+#include "runtime/image/PngStrips.h"
 #include "runtime/platform/Seconds.h"
 #include "runtime/render/AdaptiveSampler.h"
 #include "runtime/render/CameraModel.h"
@@ -112,7 +113,8 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
     renderSubdivided(camera, integrator, opts, regionX, regionY, threads, image, rays, tick, &subdivisionResult);
   else if (adaptive)
     renderAdaptive(camera, integrator, opts, threads, image, rays, tick, &adaptiveResult);
-  else
+  else {
+  TileBands bands(regionWidth, regionHeight, 16, opts.rowsFinal);
   runTiles(
       regionWidth, regionHeight, 16, threads,
       [&](const TileRect &r, int worker) {
@@ -133,8 +135,10 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
             image.at(x - regionX, y - regionY) = c;
           }
         }
+        bands.tileDone(r);
       },
       tick);
+  }
   progress.finish();
 
   if (stats) {
@@ -174,10 +178,25 @@ bool renderWith(const ImgTracerVariant &tracer, const Scene &scene, const Render
     return false;
   }
   Image image;
-  if (!renderImageWith(tracer, scene, options, image, error, stats, warn)) return false;
-  int bits = options.pngDepth == 16 ? 16 : 8;
+  const int bits = options.pngDepth == 16 ? 16 : 8;
+  const int threads = resolveThreadCount(options.threads);
+  if (!isPngPath(options.output)) {
+    if (!renderImageWith(tracer, scene, options, image, error, stats, warn)) return false;
+    const auto start = std::chrono::steady_clock::now();
+    const bool written = writeImage(image, options.output, bits, error, threads);
+    if (stats) stats->outputSeconds = secondsSince(start);
+    return written;
+  }
+  // A PNG's strips are encoded by the render workers as their rows are
+  // finished; what is left, and the file, come after.
+  const bool cropped = options.cropWidth > 0;
+  PngStrips strips(image, cropped ? options.cropWidth : options.width, cropped ? options.cropHeight : options.height,
+                   bits);
+  RenderOptions streaming = options;
+  streaming.rowsFinal = [&](int y0, int y1) { strips.rowsFinal(y0, y1); };
+  if (!renderImageWith(tracer, scene, streaming, image, error, stats, warn)) return false;
   const auto start = std::chrono::steady_clock::now();
-  const bool written = writeImage(image, options.output, bits, error, resolveThreadCount(options.threads));
+  const bool written = writePngStrips(strips, options.output, error, threads);
   if (stats) stats->outputSeconds = secondsSince(start);
   return written;
 }

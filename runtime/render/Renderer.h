@@ -62,6 +62,11 @@ struct RenderOptions {
   // reflection, transparency, bumps) instead of the one the scene selects
   // (Integrator.h): --no-specialize, for the benchmark. Same pixels.
   bool genericTracer = false;
+  // Called from the render workers with rows [y0, y1) of the image (the
+  // region's rows when cropped) as they become final, each row once, in any
+  // order: the PNG writer encodes strips meanwhile (PngStrips.h). Not called
+  // by adaptive sampling, whose rows are final only when it ends.
+  std::function<void(int y0, int y1)> rowsFinal;
 };
 
 struct RenderStats {

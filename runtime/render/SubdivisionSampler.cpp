@@ -232,6 +232,7 @@ void renderSubdivided(const CameraModel &camera, const Integrator &integrator, c
   const int tileSize = std::clamp(256 >> depth, 4, 32);
   std::vector<uint32_t> traced(size_t(width) * height, 0);
   std::vector<std::unique_ptr<TileSquares>> workers(size_t(resolveThreadCount(threads)));
+  TileBands bands(width, height, tileSize, options.rowsFinal);
   runTiles(
       width, height, tileSize, threads,
       [&](const TileRect &r, int worker) {
@@ -246,6 +247,7 @@ void renderSubdivided(const CameraModel &camera, const Integrator &integrator, c
             traced[size_t(y) * width + x] = n;
           }
         }
+        bands.tileDone(r);
       },
       tick ? std::function<void(double)>([&](double t) { tick(0.5 + 0.5 * t); }) : std::function<void(double)>());
 

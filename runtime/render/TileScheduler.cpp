@@ -17,6 +17,30 @@ int resolveThreadCount(int requested) {
   return hw > 0 ? int(std::min(hw, 256u)) : 1;
 }
 
+struct TileBands::Counts {
+  std::vector<std::atomic<int>> left;
+  explicit Counts(size_t n) : left(n) {}
+};
+
+TileBands::TileBands(int width, int height, int tileSize, std::function<void(int, int)> rowsFinal)
+    : height_(height), tileSize_(std::max(1, tileSize)), tilesX_((width + tileSize_ - 1) / tileSize_),
+      rowsFinal_(std::move(rowsFinal)) {
+  const int bands = height > 0 ? (height + tileSize_ - 1) / tileSize_ : 0;
+  left_ = std::make_unique<Counts>(size_t(std::max(bands, 0)));
+  for (auto &n : left_->left) n.store(tilesX_, std::memory_order_relaxed);
+}
+
+TileBands::~TileBands() = default;
+
+void TileBands::tileDone(const TileRect &tile) {
+  if (!rowsFinal_) return;
+  const size_t band = size_t(tile.y0 / tileSize_);
+  if (band >= left_->left.size()) return;
+  // acq_rel: the thread that finishes a band sees the pixels of its other tiles.
+  if (left_->left[band].fetch_sub(1, std::memory_order_acq_rel) == 1)
+    rowsFinal_(int(band) * tileSize_, std::min(height_, int(band + 1) * tileSize_));
+}
+
 void runTiles(int width, int height, int tileSize, int threads,
               const std::function<void(const TileRect &, int)> &tile,
               const std::function<void(double)> &tick) {

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 
 namespace imagin {
 
@@ -22,6 +23,22 @@ void runTiles(int width, int height, int tileSize, int threads,
               const std::function<void(double fraction)> &tick);
 
 int resolveThreadCount(int requested);
+
+// Which rows of a runTiles picture are finished: told of each tile as it is
+// done, it calls rowsFinal(y0, y1) once for each band of tiles (the tiles of
+// one row of tiles) when its last tile is done, on that tile's thread.
+class TileBands {
+public:
+  TileBands(int width, int height, int tileSize, std::function<void(int y0, int y1)> rowsFinal);
+  ~TileBands();
+  void tileDone(const TileRect &tile);
+
+private:
+  int height_, tileSize_, tilesX_;
+  std::function<void(int, int)> rowsFinal_;
+  struct Counts;
+  std::unique_ptr<Counts> left_;   // by band: tiles not done yet
+};
 
 // The render workers' ray counters live in one vector of uint64_t, each in a
 // 64-byte line of its own, with a spare line before the first and after the
