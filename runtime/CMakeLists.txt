@@ -20,7 +20,10 @@ file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/accel/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/texture/*.cpp)
 add_library(imagin_render STATIC ${RENDER_SOURCES})
-target_link_libraries(imagin_render PUBLIC imagin_scene imagin_math PNG::PNG ZLIB::ZLIB Freetype::Freetype Threads::Threads)
+target_link_libraries(imagin_render PUBLIC imagin_scene imagin_math PNG::PNG ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
+# FreeType's headers only: text objects open the library with dlopen on first
+# use (shapes/FreeTypeLibrary.h), so that no other command maps it at start.
+target_include_directories(imagin_render PUBLIC $<TARGET_PROPERTY:Freetype::Freetype,INTERFACE_INCLUDE_DIRECTORIES>)
 
 # The main() of render executables: parses render options, builds the scene
 # (from embedded data or by running the compiled script), renders.

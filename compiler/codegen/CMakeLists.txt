@@ -25,7 +25,7 @@ foreach(lib ${IMAGIN_RUNTIME_LIBS})
   endif()
 endforeach()
 list(JOIN runtime_paths "|" runtime_paths_joined)
-# The system libraries the runtime needs besides png, freetype, pthread and m:
+# The system libraries the runtime needs besides png, pthread and m:
 # the dynamic loader's (imagin_video opens FFmpeg's libraries with dlopen).
 set(system_libs "")
 foreach(lib ${CMAKE_DL_LIBS})

@@ -153,7 +153,8 @@ bool linkExecutable(const std::vector<std::string> &objects, const std::string &
   args.push_back("-Wl,--end-group");
   // -ldl where dlopen is not in the C library (FFmpeg is opened at run time, by imagin_video).
   for (const std::string &sys : split(IMAGIN_SYSTEM_LIBS, '|')) args.push_back(sys);
-  for (const char *sys : {"-lpng", "-lz", "-lfreetype", "-lpthread", "-lm"}) args.push_back(sys);
+  // (FreeType is opened at run time by text objects: runtime/shapes/FreeTypeLibrary.h.)
+  for (const char *sys : {"-lpng", "-lz", "-lpthread", "-lm"}) args.push_back(sys);
 
   return runLinker(args, objects.front() + ".link.log", "the executable", error);
 }

@@ -1,10 +1,7 @@
 // FreeType -> closed Curve2D paths in em units (see GlyphOutline.h).
 #include "runtime/shapes/GlyphOutline.h"
 
-#include <ft2build.h>
-#include FT_FREETYPE_H
-#include FT_OUTLINE_H
-#include FT_BBOX_H
+#include "runtime/shapes/FreeTypeLibrary.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,11 +13,12 @@ namespace {
 
 // Owns the library and the face for the length of one layout.
 struct FontHandle {
+  const FreeTypeFunctions &ft;
   FT_Library library = nullptr;
   FT_Face face = nullptr;
   ~FontHandle() {
-    if (face) FT_Done_Face(face);
-    if (library) FT_Done_FreeType(library);
+    if (face) ft.FT_Done_Face(face);
+    if (library) ft.FT_Done_FreeType(library);
   }
 };
 
@@ -126,12 +124,19 @@ void keepClosedPaths(std::vector<Curve2D> &curves) {
 bool layoutGlyphs(const std::string &fontPath, const std::string &text, double spacing, GlyphLayout &out,
                   std::string &why) {
   out = {};
-  FontHandle font;
-  if (FT_Init_FreeType(&font.library) != 0) {
+  std::string unavailable;
+  const FreeTypeFunctions *loaded = freeType(unavailable);
+  if (!loaded) {
+    why = "text: " + unavailable;
+    return false;
+  }
+  const FreeTypeFunctions &ft = *loaded;
+  FontHandle font{ft};
+  if (ft.FT_Init_FreeType(&font.library) != 0) {
     why = "text: FreeType could not start";
     return false;
   }
-  if (fontPath.empty() || FT_New_Face(font.library, fontPath.c_str(), 0, &font.face) != 0) {
+  if (fontPath.empty() || ft.FT_New_Face(font.library, fontPath.c_str(), 0, &font.face) != 0) {
     why = "text: cannot read the font file '" + fontPath + "'";
     return false;
   }
@@ -140,8 +145,8 @@ bool layoutGlyphs(const std::string &fontPath, const std::string &text, double s
     why = "text: '" + fontPath + "' has no outlines (not a TrueType or OpenType font)";
     return false;
   }
-  if (FT_Select_Charmap(face, FT_ENCODING_UNICODE) != 0 && face->num_charmaps > 0)
-    FT_Set_Charmap(face, face->charmaps[0]);
+  if (ft.FT_Select_Charmap(face, FT_ENCODING_UNICODE) != 0 && face->num_charmaps > 0)
+    ft.FT_Set_Charmap(face, face->charmaps[0]);
   const double upem = face->units_per_EM;
   const bool kerning = FT_HAS_KERNING(face);
 
@@ -157,26 +162,26 @@ bool layoutGlyphs(const std::string &fontPath, const std::string &text, double s
   out.maxX = out.maxY = -INFINITY;
   for (size_t i = 0; i < text.size(); ++i) {
     FT_ULong code = static_cast<unsigned char>(text[i]);
-    FT_UInt index = FT_Get_Char_Index(face, code);
+    FT_UInt index = ft.FT_Get_Char_Index(face, code);
     if (kerning && previous != 0 && index != 0) {
       FT_Vector delta{};
-      if (FT_Get_Kerning(face, previous, index, FT_KERNING_UNSCALED, &delta) == 0 && delta.x != 0) {
+      if (ft.FT_Get_Kerning(face, previous, index, FT_KERNING_UNSCALED, &delta) == 0 && delta.x != 0) {
         penUnits += delta.x;
         out.kerned = true;
       }
     }
     GlyphLayout::Glyph glyph;
-    if (FT_Load_Glyph(face, index, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP) == 0 &&
+    if (ft.FT_Load_Glyph(face, index, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP) == 0 &&
         face->glyph->format == FT_GLYPH_FORMAT_OUTLINE) {
       OutlineSink sink{double(penUnits) / upem + double(i) * spacing, upem, &glyph.curves};
-      FT_Outline_Decompose(&face->glyph->outline, &funcs, &sink);
+      ft.FT_Outline_Decompose(&face->glyph->outline, &funcs, &sink);
       keepClosedPaths(glyph.curves);
       if (!glyph.curves.empty()) {
         glyph.minX = sink.minX, glyph.maxX = sink.maxX, glyph.minY = sink.minY, glyph.maxY = sink.maxY;
         // The string's ink box (for the alignments) is the exact box of the
         // outlines, not of their control points.
         FT_BBox box{};
-        FT_Outline_Get_BBox(&face->glyph->outline, &box);
+        ft.FT_Outline_Get_BBox(&face->glyph->outline, &box);
         out.minX = std::fmin(out.minX, sink.penX + double(box.xMin) / upem);
         out.maxX = std::fmax(out.maxX, sink.penX + double(box.xMax) / upem);
         out.minY = std::fmin(out.minY, double(box.yMin) / upem);
