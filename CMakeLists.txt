@@ -30,6 +30,21 @@ if(EXISTS /usr/lib/llvm-19/bin/ld.lld)
   add_link_options(-B/usr/lib/llvm-19/bin -fuse-ld=lld)
 endif()
 
+# How imaginc and the render executables it links are linked (the driver's
+# CMakeLists.txt and compiler/codegen/ExecutableLinker.cpp both read this).
+# Every command starts a process, and a page fault is slow on the benchmark
+# machine: the dynamic loader's work for libstdc++ (mapping it, relocating
+# against it) cost 0.5-2 ms of the 12 ms of a cached `imaginc --jit` at 1x1,
+# and 2-3.5 ms of a render executable's 8.5-10 ms start. So the C++ runtime
+# is linked in statically, with its symbols kept out of the exports: the LLVM
+# back end, when imaginc opens it, and any library opened at run time bind to
+# libstdc++.so as they were built to, not to this copy (two copies that never
+# mix: objects crossing between them are allocated and freed through malloc
+# either way). Not position-independent: nothing of the executable's own is
+# relocated at start.
+set(IMAGIN_STATIC_RUNTIME_LINK_FLAGS -static-libstdc++ -static-libgcc -no-pie
+    "-Wl,--exclude-libs,libstdc++.a:libsupc++.a:libgcc.a:libgcc_eh.a")
+
 set(IMAGINC_INCLUDE_DIR_INSTALLED "${CMAKE_INSTALL_PREFIX}/share/imaginc/include")
 set(IMAGINC_INCLUDE_DIR_BUILD "${CMAKE_SOURCE_DIR}/include")
 

@@ -32,8 +32,9 @@ foreach(lib ${CMAKE_DL_LIBS})
   list(APPEND system_libs "-l${lib}")
 endforeach()
 list(JOIN system_libs "|" system_libs_joined)
+list(JOIN IMAGIN_STATIC_RUNTIME_LINK_FLAGS "|" static_runtime_joined)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/ExecutableLinker.cpp PROPERTIES
-  COMPILE_DEFINITIONS "IMAGIN_RUNTIME_LIBS_BUILD=\"${runtime_paths_joined}\";IMAGIN_INSTALL_LIBDIR=\"${CMAKE_INSTALL_PREFIX}/lib/imaginc\";IMAGIN_SYSTEM_LIBS=\"${system_libs_joined}\"")
+  COMPILE_DEFINITIONS "IMAGIN_RUNTIME_LIBS_BUILD=\"${runtime_paths_joined}\";IMAGIN_INSTALL_LIBDIR=\"${CMAKE_INSTALL_PREFIX}/lib/imaginc\";IMAGIN_SYSTEM_LIBS=\"${system_libs_joined}\";IMAGIN_STATIC_RUNTIME_FLAGS=\"${static_runtime_joined}\"")
 
 # The back end as imaginc opens it (BackendApi.h): a shared module with the
 # code generator's objects and libLLVM, and nothing else. The runtime, IR,

@@ -140,14 +140,9 @@ bool linkExecutable(const std::vector<std::string> &objects, const std::string &
   // only what main() and the module reach (the one tracer variant the scene's
   // descriptor names, not all sixteen).
   args.push_back("-Wl,--gc-sections");
-  // The C++ runtime linked in, and a fixed load address: the dynamic loader
-  // then maps one library fewer and relocates nothing of the executable's
-  // own, 2-3.5 ms of an 8.5-10 ms start at 1x1 on the benchmark machine,
-  // where page faults are slow. (Its symbols stay private, should a library
-  // opened at run time, FFmpeg's, bring libstdc++.so.)
-  for (const char *flag : {"-static-libstdc++", "-static-libgcc", "-no-pie",
-                           "-Wl,--exclude-libs,libstdc++.a:libsupc++.a:libgcc.a:libgcc_eh.a"})
-    args.push_back(flag);
+  // The C++ runtime linked in, and a fixed load address, as for imaginc
+  // (IMAGIN_STATIC_RUNTIME_LINK_FLAGS in the top CMakeLists.txt says why).
+  for (const std::string &flag : split(IMAGIN_STATIC_RUNTIME_FLAGS, '|')) args.push_back(flag);
   args.push_back("-Wl,--start-group");
   args.insert(args.end(), libs.begin(), libs.end());
   args.push_back("-Wl,--end-group");

@@ -104,25 +104,11 @@ Token Lexer::next() {
   return t;
 }
 
-SourceRange Lexer::rangeOf(uint32_t start, uint32_t end) { return {locate(start), locate(end)}; }
-
-// SourceManager::locate without its binary search over the file's lines for
-// each end of each token (a tenth of a front end's time on a file of 650
-// declarations): from the line of the last position, forward.
-SourceLoc Lexer::locate(uint32_t offset) {
-  const std::vector<uint32_t> &starts = sources_.file(file_).lineStarts;
-  if (offset > text_.size() || line_ >= starts.size() || offset < starts[line_]) {
-    SourceLoc loc = sources_.locate(file_, offset);
-    if (loc.line > 0) line_ = loc.line - 1;
-    return loc;
-  }
-  while (line_ + 1 < starts.size() && starts[line_ + 1] <= offset) ++line_;
-  SourceLoc loc;
-  loc.file = file_;
-  loc.offset = offset;
-  loc.line = static_cast<uint32_t>(line_ + 1);
-  loc.column = offset - starts[line_] + 1;
-  return loc;
+// From the line of the last position located: SourceManager::locate's binary
+// search over the file's lines for each end of each token was a tenth of a
+// front end's time on a file of 650 declarations.
+SourceRange Lexer::rangeOf(uint32_t start, uint32_t end) {
+  return {sources_.locate(file_, start, line_), sources_.locate(file_, end, line_)};
 }
 
 Token Lexer::make(TokenKind kind, uint32_t start, uint32_t end) {

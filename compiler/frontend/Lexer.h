@@ -28,7 +28,6 @@ private:
   Token lexString(uint32_t start);
   Token make(TokenKind kind, uint32_t start, uint32_t end);
   SourceRange rangeOf(uint32_t start, uint32_t end);
-  SourceLoc locate(uint32_t offset);
   void reportInvalidBytes(uint32_t start);
 
   const SourceManager &sources_;

@@ -44,6 +44,11 @@ public:
   size_t fileCount() const { return files_.size(); }
   // Line and column of a byte offset.
   SourceLoc locate(FileId id, uint32_t offset) const;
+  // The same, searching forward from the line `hint` (a 0-based index,
+  // updated to the line found) when the offset is not before it: offsets met
+  // in order, a lexer's tokens, find their line in a step or two instead of
+  // a binary search over the file's lines each.
+  SourceLoc locate(FileId id, uint32_t offset, size_t &hint) const;
   // The text of a 1-based line, without its line break.
   std::string_view lineText(FileId id, uint32_t line) const;
 

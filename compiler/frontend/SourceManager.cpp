@@ -21,17 +21,27 @@ FileId SourceManager::addFile(std::string path, std::string text, FileId include
 }
 
 SourceLoc SourceManager::locate(FileId id, uint32_t offset) const {
+  size_t hint = 0;
+  return locate(id, offset, hint);
+}
+
+SourceLoc SourceManager::locate(FileId id, uint32_t offset, size_t &hint) const {
   SourceLoc loc;
   if (id >= files_.size()) return loc;
   const File &f = *files_[id];
+  const std::vector<uint32_t> &starts = f.lineStarts;
   offset = std::min<uint32_t>(offset, static_cast<uint32_t>(f.text.size()));
-  // The last line start not after the offset.
-  auto it = std::upper_bound(f.lineStarts.begin(), f.lineStarts.end(), offset);
-  size_t line = static_cast<size_t>(it - f.lineStarts.begin());   // 1-based
+  // The last line start not after the offset: forward from the hint, or by
+  // binary search when the offset lies before it.
+  if (hint < starts.size() && starts[hint] <= offset) {
+    while (hint + 1 < starts.size() && starts[hint + 1] <= offset) ++hint;
+  } else {
+    hint = static_cast<size_t>(std::upper_bound(starts.begin(), starts.end(), offset) - starts.begin()) - 1;
+  }
   loc.file = id;
   loc.offset = offset;
-  loc.line = static_cast<uint32_t>(line);
-  loc.column = offset - f.lineStarts[line - 1] + 1;
+  loc.line = static_cast<uint32_t>(hint + 1);
+  loc.column = offset - starts[hint] + 1;
   return loc;
 }
 

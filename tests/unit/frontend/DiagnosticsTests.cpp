@@ -5,6 +5,7 @@
 
 #include <array>
 #include <sstream>
+#include <string>
 
 namespace imagin {
 namespace {
@@ -24,6 +25,26 @@ TEST(SourceManager, LinesAndColumns) {
   EXPECT_EQ(sm.lineText(f, 3), "");
   EXPECT_EQ(sm.lineText(f, 4), "xyz");
   EXPECT_EQ(sm.lineText(f, 5), "");
+}
+
+// The hinted lookup (the lexer's) finds what the binary search finds, for
+// offsets in order, out of order, past the end, and from any stale hint.
+TEST(SourceManager, HintedLocateEqualsTheSearch) {
+  SourceManager sm;
+  const std::string text = "ab\ncd\r\n\n\nxyz\n";
+  FileId f = sm.addFile("a.img", text);
+  auto same = [](SourceLoc a, SourceLoc b) {
+    return a.file == b.file && a.offset == b.offset && a.line == b.line && a.column == b.column;
+  };
+  size_t hint = 0;
+  for (uint32_t o = 0; o <= text.size() + 3; ++o) EXPECT_TRUE(same(sm.locate(f, o, hint), sm.locate(f, o))) << o;
+  for (uint32_t o = uint32_t(text.size()) + 3; o-- > 0;) EXPECT_TRUE(same(sm.locate(f, o, hint), sm.locate(f, o))) << o;
+  for (size_t start : {size_t(0), size_t(2), size_t(5), size_t(99)})
+    for (uint32_t o = 0; o <= text.size(); ++o) {
+      size_t h = start;
+      EXPECT_TRUE(same(sm.locate(f, o, h), sm.locate(f, o))) << start << " " << o;
+      EXPECT_EQ(h + 1, sm.locate(f, o).line);
+    }
 }
 
 TEST(Diagnostics, ErrorFormatWithCaret) {
