@@ -35,14 +35,6 @@ RenderOptions small(int w, int h) {
   return o;
 }
 
-Scene sphereOnFloor() {
-  Scene s;
-  s.camera = camera({0, -6, 2}, {0, 0, 0.5});
-  s.background.color = {0.1, 0.2, 0.3};
-  s.lights = {punctual({3, -3, 6}, 1), ambient(0.1)};
-  s.objects = {withColor(sphere({0, 0, 1}, 1), {1, 0, 0}), plane({0, 0, 0}, {0, 0, 1})};
-  return s;
-}
 
 std::string bytesOf(const std::string &path) {
   std::ifstream in(path, std::ios::binary);

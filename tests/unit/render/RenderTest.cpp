@@ -31,16 +31,6 @@ Image renderOk(const Scene &scene, const RenderOptions &options) {
   return img;
 }
 
-Scene sphereOnFloor() {
-  Scene s;
-  s.camera = camera({0, -6, 2}, {0, 0, 0.5});
-  s.background.color = {0.1, 0.2, 0.3};
-  s.lights = {punctual({3, -3, 6}, 1), ambient(0.1)};
-  s.lights[0].fadePower = 0;   // no fade: intensity 2·i/(1+1) = i
-  s.objects = {withColor(sphere({0, 0, 1}, 1), {1, 0, 0}), plane({0, 0, 0}, {0, 0, 1})};
-  return s;
-}
-
 } // namespace
 
 TEST(Render, BackgroundPixelHasTheBackgroundColor) {

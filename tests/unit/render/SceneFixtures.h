@@ -81,4 +81,16 @@ inline Camera camera(Vec3 from, Vec3 to) {
   return c;
 }
 
+// A red unit sphere standing on the floor z = 0, seen from the front, a point
+// light without fade (intensity 2·i/(1+1) = i) and a dim ambient one.
+inline Scene sphereOnFloor() {
+  Scene s;
+  s.camera = camera({0, -6, 2}, {0, 0, 0.5});
+  s.background.color = {0.1, 0.2, 0.3};
+  s.lights = {punctual({3, -3, 6}, 1), ambient(0.1)};
+  s.lights[0].fadePower = 0;
+  s.objects = {withColor(sphere({0, 0, 1}, 1), {1, 0, 0}), plane({0, 0, 0}, {0, 0, 1})};
+  return s;
+}
+
 } // namespace imagin::testing
