@@ -43,7 +43,7 @@ Object sor(bool sturm) {
   Object o{};
   o.kind = Object::Kind::Sor;
   o.points = {{0, 0, 0}, {0, 0, 1.4}};
-  o.profile = {{-0.001, 0}, {0, 0.118}, {0.54, 0.620}, {0.827, 0.211}, {0.962, 0.194}, {1, 0.287}, {1.034, 0.468}};
+  o.sweep.edit().profile = {{-0.001, 0}, {0, 0.118}, {0.54, 0.620}, {0.827, 0.211}, {0.962, 0.194}, {1, 0.287}, {1.034, 0.468}};
   o.sturm = sturm;
   return o;
 }
@@ -52,8 +52,8 @@ Object prism(bool sturm) {
   Object o{};
   o.kind = Object::Kind::Prism;
   o.points = {{0, 0, 0}, {0, 0, 0.8}};
-  o.curves = bezierBlob();
-  o.conicFactor = 0.5;
+  o.sweep.edit().curves = bezierBlob();
+  o.sweep.edit().conicFactor = 0.5;
   o.sturm = sturm;
   return o;
 }

@@ -10,6 +10,7 @@
 
 #include "runtime/math/Transform.h"
 #include "runtime/math/Vec3.h"
+#include "runtime/scene/InlineVector.h"
 #include "runtime/scene/SharedValue.h"
 
 #include <cstdint>
@@ -166,6 +167,18 @@ struct Curve2D {
   SceneLoc loc;
 };
 
+// What only the swept objects carry: the prism and text (extrusions) and the
+// sor (a revolution). Out of line (SharedValue.h): 130 bytes that the other
+// objects of a large scene would carry empty.
+struct Sweep {
+  std::vector<Curve2D> curves;           // prism
+  std::vector<std::pair<double, double>> profile;   // sor
+  double conicFactor = 1;                // prism, text
+  std::string text, font;                // text (font: resolved path)
+  double spacing = 0;
+  uint8_t hAlignment = 0, vAlignment = 0;   // EnumSet::HAlign / VAlign values
+};
+
 struct Object {
   enum class Kind : uint8_t {
     Plane, Triangle, Parallelogram, Sphere, Cylinder, Cone, Prism, Sor, Torus,
@@ -179,21 +192,16 @@ struct Object {
   //   sphere: points[0] center, scalars[0] radius
   //   cylinder: points[0] base, points[1] cap, scalars[0] radius
   //   cone: points[0] base, points[1] cap, scalars[0] base radius, scalars[1] cap radius
-  //   prism: points[0] base, points[1] cap, curves, conicFactor
-  //   sor: points[0] base, points[1] cap, profile (position, distance) pairs
+  //   prism: points[0] base, points[1] cap, sweep's curves and conicFactor
+  //   sor: points[0] base, points[1] cap, sweep's profile (position, distance) pairs
   //   torus: points[0] position, points[1] normal, scalars[0] radius, scalars[1] internal radius
   //   parallelepiped, pyramid3, pyramid4, triangular_prism: points[0..3]
   //   box: points[0] origin, scalars[0..2] length, width, height
-  //   text: points[0] first, points[1] second, scalars[0] dimension, text, font, …
-  std::vector<Vec3> points;
-  std::vector<double> scalars;
+  //   text: points[0] first, points[1] second, scalars[0] dimension, sweep's text, font, …
+  InlineVector<Vec3, 1> points;
+  InlineVector<double, 2> scalars;
   Closure closure = Closure::Closed;
-  std::vector<Curve2D> curves;           // prism
-  std::vector<std::pair<double, double>> profile;   // sor
-  double conicFactor = 1;                // prism, text
-  std::string text, font;                // text (font: resolved path)
-  double spacing = 0;
-  uint8_t hAlignment = 0, vAlignment = 0;   // EnumSet::HAlign / VAlign values
+  OutOfLine<Sweep> sweep;                // prism, sor, text
 
   std::vector<Object> children;          // composite items; CSG: exactly two
 

@@ -303,10 +303,10 @@ public:
       return " base " + pt(o, 0) + " cap " + pt(o, 1) + " base_radius " + sc(o, 0) + " cap_radius " + sc(o, 1) +
              closure(o);
     case K::Prism:
-      return " base " + pt(o, 0) + " cap " + pt(o, 1) + closure(o) + " conic_factor " + num(o.conicFactor) +
-             " curves " + std::to_string(o.curves.size());
+      return " base " + pt(o, 0) + " cap " + pt(o, 1) + closure(o) + " conic_factor " + num(o.sweep->conicFactor) +
+             " curves " + std::to_string(o.sweep->curves.size());
     case K::Sor:
-      return " base " + pt(o, 0) + " cap " + pt(o, 1) + closure(o) + " points " + std::to_string(o.profile.size());
+      return " base " + pt(o, 0) + " cap " + pt(o, 1) + closure(o) + " points " + std::to_string(o.sweep->profile.size());
     case K::Parallelepiped:
     case K::Pyramid3:
     case K::Pyramid4:
@@ -317,10 +317,10 @@ public:
     case K::Text: {
       static const char *h[] = {"none", "left", "right", "center"};
       static const char *v[] = {"none", "top", "bottom", "center"};
-      return " string " + quoted(o.text) + " font " + quoted(o.font) + " first " + pt(o, 0) + " second " +
-             pt(o, 1) + " dimension " + sc(o, 0) + closure(o) + " conic_factor " + num(o.conicFactor) +
-             " spacing " + num(o.spacing) + " h_alignment " + h[o.hAlignment % 4] + " v_alignment " +
-             v[o.vAlignment % 4];
+      return " string " + quoted(o.sweep->text) + " font " + quoted(o.sweep->font) + " first " + pt(o, 0) + " second " +
+             pt(o, 1) + " dimension " + sc(o, 0) + closure(o) + " conic_factor " + num(o.sweep->conicFactor) +
+             " spacing " + num(o.sweep->spacing) + " h_alignment " + h[o.sweep->hAlignment % 4] + " v_alignment " +
+             v[o.sweep->vAlignment % 4];
     }
     default: return "";
     }
@@ -346,14 +346,14 @@ public:
     }
     for (const TextureLayer &L : o.textures) texture(in, L);
     for (const BumpsLayer &L : o.bumps) bumps(in, L);
-    for (const Curve2D &c : o.curves) {
+    for (const Curve2D &c : o.sweep->curves) {
       static const char *names[] = {"segment", "quadratic", "spline", "bezier"};
       int count = c.kind == Curve2D::Kind::Segment ? 2 : c.kind == Curve2D::Kind::Quadratic ? 3 : 4;
       std::string t = std::string("curve ") + names[static_cast<int>(c.kind) % 4];
       for (int i = 0; i < count; ++i) t += " " + point2(c.x[i], c.y[i]);
       line(in, t);
     }
-    for (const auto &p : o.profile) line(in, "point " + num(p.first) + " " + num(p.second));
+    for (const auto &p : o.sweep->profile) line(in, "point " + num(p.first) + " " + num(p.second));
     for (const Object &c : o.children) object(in, c);
   }
 

@@ -113,10 +113,10 @@ std::optional<SceneConverter::Built> SceneConverter::instance(const Node &n) {
   bool prismLike = o.kind == Object::Kind::Prism || o.kind == Object::Kind::Text;
   if (has(n, Field::ConicFactor)) {
     if (prismLike) {
-      o.conicFactor = numOr(n, Field::ConicFactor, 1);
-      if (o.conicFactor < 0 || o.conicFactor > 1)
+      o.sweep.edit().conicFactor = numOr(n, Field::ConicFactor, 1);
+      if (o.sweep->conicFactor < 0 || o.sweep->conicFactor > 1)
         error(locOf(n, Field::ConicFactor),
-              "the conic factor must lie in [0, 1], not " + formatNumber(o.conicFactor));
+              "the conic factor must lie in [0, 1], not " + formatNumber(o.sweep->conicFactor));
     } else {
       warning(locOf(n, Field::ConicFactor), "conic_factor has no effect on a " + keywordOf(base->kind));
     }
@@ -127,9 +127,9 @@ std::optional<SceneConverter::Built> SceneConverter::instance(const Node &n) {
       warning(locOf(n, f), std::string(fieldName(f)) + " has no effect on a " + keywordOf(base->kind));
       continue;
     }
-    if (f == Field::Spacing) o.spacing = numOr(n, f, 0);
-    else if (f == Field::HAlignment) o.hAlignment = static_cast<uint8_t>(enumOr(n, f, 0));
-    else o.vAlignment = static_cast<uint8_t>(enumOr(n, f, 0));
+    if (f == Field::Spacing) o.sweep.edit().spacing = numOr(n, f, 0);
+    else if (f == Field::HAlignment) o.sweep.edit().hAlignment = static_cast<uint8_t>(enumOr(n, f, 0));
+    else o.sweep.edit().vAlignment = static_cast<uint8_t>(enumOr(n, f, 0));
   }
   return b;
 }
@@ -204,9 +204,9 @@ std::optional<SceneConverter::Built> SceneConverter::geometry(const Node &n) {
     return o.points[0] == o.points[1];
   };
   auto conic = [&] {
-    o.conicFactor = numOr(n, Field::ConicFactor, 1);
-    if (o.conicFactor < 0 || o.conicFactor > 1) {
-      error(locOf(n, Field::ConicFactor), "the conic factor must lie in [0, 1], not " + formatNumber(o.conicFactor));
+    o.sweep.edit().conicFactor = numOr(n, Field::ConicFactor, 1);
+    if (o.sweep->conicFactor < 0 || o.sweep->conicFactor > 1) {
+      error(locOf(n, Field::ConicFactor), "the conic factor must lie in [0, 1], not " + formatNumber(o.sweep->conicFactor));
       return false;
     }
     return true;
@@ -285,36 +285,37 @@ std::optional<SceneConverter::Built> SceneConverter::geometry(const Node &n) {
         curve.x[i] = p.x;
         curve.y[i] = p.y;
       }
-      o.curves.push_back(curve);
+      o.sweep.edit().curves.push_back(curve);
     }
     if (!conic()) return std::nullopt;
     if (zero) return leftOut("its base and cap are the same point");
-    if (o.curves.empty()) return leftOut("it has no curves");
+    if (o.sweep->curves.empty()) return leftOut("it has no curves");
     break;
   }
 
   case NodeKind::Sor: {
     bool zero = axis(Field::Base, Field::Cap);
     closure();
+    auto &profile = o.sweep.edit().profile;
     for (const auto &c : n.children)
       if (c->kind == NodeKind::SorPoint)
-        o.profile.push_back({numOr(*c, Field::Position, 0), numOr(*c, Field::Distance, 0)});
-    if (o.profile.size() < 4) {
+        profile.push_back({numOr(*c, Field::Position, 0), numOr(*c, Field::Distance, 0)});
+    if (profile.size() < 4) {
       error(n.loc, "a surface of revolution needs at least four points, not " +
-                       std::to_string(o.profile.size()));
+                       std::to_string(profile.size()));
       return std::nullopt;
     }
-    for (size_t i = 0; i < o.profile.size(); ++i) {
-      if (i > 0 && !(o.profile[i].first > o.profile[i - 1].first)) {
+    for (size_t i = 0; i < profile.size(); ++i) {
+      if (i > 0 && !(profile[i].first > profile[i - 1].first)) {
         error(n.loc, "the positions of a surface of revolution's points must increase: point " +
-                         std::to_string(i + 1) + " is at " + formatNumber(o.profile[i].first) +
-                         ", after " + formatNumber(o.profile[i - 1].first));
+                         std::to_string(i + 1) + " is at " + formatNumber(profile[i].first) +
+                         ", after " + formatNumber(profile[i - 1].first));
         return std::nullopt;
       }
-      if (o.profile[i].second < 0) {
+      if (profile[i].second < 0) {
         error(n.loc, "point " + std::to_string(i + 1) +
                          " of a surface of revolution has a negative distance to the axis (" +
-                         formatNumber(o.profile[i].second) + ")");
+                         formatNumber(profile[i].second) + ")");
         return std::nullopt;
       }
     }
@@ -360,17 +361,18 @@ std::optional<SceneConverter::Built> SceneConverter::geometry(const Node &n) {
   case NodeKind::Text: {
     const Value *text = n.find(Field::String);
     const Value *font = n.find(Field::Font);
-    o.text = decodeText(text ? text->text() : std::string());
+    Sweep &sweep = o.sweep.edit();
+    sweep.text = decodeText(text ? text->text() : std::string());
     std::optional<std::string> path = resolveFile(font ? font->text() : std::string(), "font", locOf(n, Field::Font));
     if (!path) return std::nullopt;
-    o.font = *path;
+    sweep.font = *path;
     bool zero = axis(Field::First, Field::Second);
     double d = numOr(n, Field::Dimension, 1);
     o.scalars = {d};
     closure();
-    o.spacing = numOr(n, Field::Spacing, 0);
-    o.hAlignment = static_cast<uint8_t>(enumOr(n, Field::HAlignment, 0));
-    o.vAlignment = static_cast<uint8_t>(enumOr(n, Field::VAlignment, 0));
+    sweep.spacing = numOr(n, Field::Spacing, 0);
+    sweep.hAlignment = static_cast<uint8_t>(enumOr(n, Field::HAlignment, 0));
+    sweep.vAlignment = static_cast<uint8_t>(enumOr(n, Field::VAlignment, 0));
     if (!conic()) return std::nullopt;
     if (zero) return leftOut("its first and second points are the same");
     if (!(d > 0)) return leftOut("its dimension is not positive (" + formatNumber(d) + ")");

@@ -207,6 +207,21 @@ template <class A, class T, class F> void list(A &a, std::vector<T> &v, F &&each
   }
 }
 
+template <class A, class T, uint32_t N, class F> void list(A &a, InlineVector<T, N> &v, F &&each) {
+  uint32_t n = static_cast<uint32_t>(v.size());
+  if (!a.count(n)) return;
+  if constexpr (A::reading) {
+    v.clear();
+    for (uint32_t i = 0; i < n && a.ok(); ++i) {
+      T x{};
+      each(x);
+      v.push_back(x);
+    }
+  } else {
+    for (T &x : v) each(x);
+  }
+}
+
 template <class A> void io(A &a, Vec3 &v) {
   a.f64(v.x);
   a.f64(v.y);
@@ -365,23 +380,40 @@ template <class A> void io(A &a, Curve2D &c) {
   io(a, c.loc);
 }
 
+template <class A> void io(A &a, Sweep &w) {
+  list(a, w.curves, [&](Curve2D &c) { io(a, c); });
+  list(a, w.profile, [&](std::pair<double, double> &p) {
+    a.f64(p.first);
+    a.f64(p.second);
+  });
+  a.f64(w.conicFactor);
+  a.str(w.text);
+  a.str(w.font);
+  a.f64(w.spacing);
+  a.u8(w.hAlignment);
+  a.u8(w.vAlignment);
+}
+
+// Written whole, default or not (the fields were the object's own before they
+// went out of line, and the format kept them); read back, stored only for the
+// objects that are swept.
+template <class A> void io(A &a, OutOfLine<Sweep> &v, Object::Kind kind) {
+  if constexpr (A::reading) {
+    Sweep w;
+    io(a, w);
+    if (kind == Object::Kind::Prism || kind == Object::Kind::Sor || kind == Object::Kind::Text) v = std::move(w);
+  } else {
+    io(a, const_cast<Sweep &>(v.get()));   // read only: the writers take their fields by reference
+  }
+}
+
 template <class A> void io(A &a, Object &o) {
   if (!a.enter()) return;
   a.en(o.kind, static_cast<unsigned>(Object::Kind::Cut) + 1);
   list(a, o.points, [&](Vec3 &p) { io(a, p); });
   list(a, o.scalars, [&](double &x) { a.f64(x); });
   a.en(o.closure, 2);
-  list(a, o.curves, [&](Curve2D &c) { io(a, c); });
-  list(a, o.profile, [&](std::pair<double, double> &p) {
-    a.f64(p.first);
-    a.f64(p.second);
-  });
-  a.f64(o.conicFactor);
-  a.str(o.text);
-  a.str(o.font);
-  a.f64(o.spacing);
-  a.u8(o.hAlignment);
-  a.u8(o.vAlignment);
+  io(a, o.sweep, o.kind);
   list(a, o.children, [&](Object &c) { io(a, c); });
   io(a, o.worldFromObject);
   a.flag(o.hasMaterial);

@@ -91,4 +91,38 @@ private:
   int next_ = 0;
 };
 
+// The same for a record's rarely used part of any type (strings, vectors): a
+// null pointer while it is default-constructed, shared by copies of the
+// record, copied on the first edit() of a shared one. Nothing compares it:
+// assigning or editing stores it, even when the result equals the default.
+template <class T> class OutOfLine {
+public:
+  OutOfLine() = default;
+
+  const T &get() const { return stored_ ? *stored_ : defaultValue(); }
+  const T *operator->() const { return &get(); }
+  const T &operator*() const { return get(); }
+
+  T &edit() {
+    if (!stored_) stored_ = std::make_shared<T>();
+    else if (stored_.use_count() > 1) stored_ = std::make_shared<T>(*stored_);
+    return *stored_;
+  }
+  OutOfLine &operator=(T value) {
+    stored_ = std::make_shared<T>(std::move(value));
+    return *this;
+  }
+
+  // True when nothing is stored (the value is T's default).
+  bool empty() const { return !stored_; }
+
+  static const T &defaultValue() {
+    static const T value{};
+    return value;
+  }
+
+private:
+  std::shared_ptr<T> stored_;
+};
+
 } // namespace imagin

@@ -479,7 +479,7 @@ std::unique_ptr<Shape> makePrismShape(const Object &o, std::string &why) {
     why = "prism: missing base or cap";
     return nullptr;
   }
-  if (!isFinite(o.points[0]) || !isFinite(o.points[1]) || !std::isfinite(o.conicFactor)) {
+  if (!isFinite(o.points[0]) || !isFinite(o.points[1]) || !std::isfinite(o.sweep->conicFactor)) {
     why = "prism: a value is not finite";
     return nullptr;
   }
@@ -487,17 +487,17 @@ std::unique_ptr<Shape> makePrismShape(const Object &o, std::string &why) {
     why = "prism: the base and the cap are the same point";
     return nullptr;
   }
-  if (!(o.conicFactor >= 0 && o.conicFactor <= 1)) {
+  if (!(o.sweep->conicFactor >= 0 && o.sweep->conicFactor <= 1)) {
     why = "prism: conic_factor must be between 0 and 1";
     return nullptr;
   }
   size_t bad = 0;
-  std::string pathError = checkPrismPaths(o.curves, bad);
+  std::string pathError = checkPrismPaths(o.sweep->curves, bad);
   if (!pathError.empty()) {
     why = "prism: " + pathError;
     return nullptr;
   }
-  return std::make_unique<PrismShape>(o.points[0], o.points[1], o.curves, o.conicFactor,
+  return std::make_unique<PrismShape>(o.points[0], o.points[1], o.sweep->curves, o.sweep->conicFactor,
                                       o.closure == Closure::Closed, o.sturm);
 }
 

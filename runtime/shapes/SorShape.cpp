@@ -351,7 +351,7 @@ std::unique_ptr<Shape> makeSorShape(const Object &o, std::string &why) {
     why = "surface of revolution: the base and the cap are the same point";
     return nullptr;
   }
-  const auto &pr = o.profile;
+  const auto &pr = o.sweep->profile;
   if (pr.size() < 4) {
     why = "surface of revolution: at least four points are needed (two of them control points), not " +
           std::to_string(pr.size());

@@ -129,19 +129,19 @@ bool textClusters(const Object &o, std::vector<std::vector<Curve2D>> &clusters, 
   clusters.clear();
   const double dimension = o.scalars.empty() ? 1 : o.scalars[0];
   GlyphLayout layout;
-  if (!layoutGlyphs(o.font, o.text, o.spacing, layout, why)) return false;
+  if (!layoutGlyphs(o.sweep->font, o.sweep->text, o.sweep->spacing, layout, why)) return false;
   if (!layout.hasInk) return true;
 
   // The alignment point in em (EnumSet HAlign: none left right center;
   // VAlign: none top bottom center), moved onto the axis.
   double ax = 0, ay = 0;
-  switch (o.hAlignment) {
+  switch (o.sweep->hAlignment) {
   case 1: ax = layout.minX; break;
   case 2: ax = layout.maxX; break;
   case 3: ax = 0.5 * (layout.minX + layout.maxX); break;
   default: break;
   }
-  switch (o.vAlignment) {
+  switch (o.sweep->vAlignment) {
   case 1: ay = layout.maxY; break;
   case 2: ay = layout.minY; break;
   case 3: ay = 0.5 * (layout.minY + layout.maxY); break;
@@ -185,7 +185,7 @@ std::unique_ptr<Shape> makeTextShape(const Object &o, std::string &why) {
   }
   const double dimension = o.scalars.empty() ? 1 : o.scalars[0];
   if (!isFinite(o.points[0]) || !isFinite(o.points[1]) || !std::isfinite(dimension) ||
-      !std::isfinite(o.spacing) || !std::isfinite(o.conicFactor)) {
+      !std::isfinite(o.sweep->spacing) || !std::isfinite(o.sweep->conicFactor)) {
     why = "text: a value is not finite";
     return nullptr;
   }
@@ -197,7 +197,7 @@ std::unique_ptr<Shape> makeTextShape(const Object &o, std::string &why) {
     why = "text: the dimension must be positive";
     return nullptr;
   }
-  if (!(o.conicFactor >= 0 && o.conicFactor <= 1)) {
+  if (!(o.sweep->conicFactor >= 0 && o.sweep->conicFactor <= 1)) {
     why = "text: conic_factor must be between 0 and 1";
     return nullptr;
   }
@@ -215,7 +215,7 @@ std::unique_ptr<Shape> makeTextShape(const Object &o, std::string &why) {
       return nullptr;
     }
   }
-  return std::make_unique<TextShape>(o.points[0], o.points[1], clusters, o.conicFactor,
+  return std::make_unique<TextShape>(o.points[0], o.points[1], clusters, o.sweep->conicFactor,
                                      o.closure == Closure::Closed, o.sturm);
 }
 

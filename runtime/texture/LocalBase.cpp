@@ -42,9 +42,9 @@ bool capGeometry(const Object &o, CapGeometry &g) {
     // The drawn profile runs from the second point to the one before last;
     // the r^2 spline passes through them, so they are the rims' radii. The
     // side's v is the height.
-    if (o.profile.size() < 4) return false;
-    g.baseRadius = o.profile[1].second;
-    g.topRadius = o.profile[o.profile.size() - 2].second;
+    if (o.sweep->profile.size() < 4) return false;
+    g.baseRadius = o.sweep->profile[1].second;
+    g.topRadius = o.sweep->profile[o.sweep->profile.size() - 2].second;
     g.topV = h;
   } else if (revolution) {
     if (o.scalars.empty()) return false;

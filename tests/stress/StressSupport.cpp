@@ -28,7 +28,7 @@ Object sor(Vec3 base, Vec3 cap, std::vector<std::pair<double, double>> profile, 
   Object o{};
   o.kind = Object::Kind::Sor;
   o.points = {base, cap};
-  o.profile = std::move(profile);
+  o.sweep.edit().profile = std::move(profile);
   o.sturm = sturm;
   return o;
 }
@@ -37,8 +37,8 @@ Object prism(Vec3 base, Vec3 cap, std::vector<Curve2D> curves, double conic, boo
   Object o{};
   o.kind = Object::Kind::Prism;
   o.points = {base, cap};
-  o.curves = std::move(curves);
-  o.conicFactor = conic;
+  o.sweep.edit().curves = std::move(curves);
+  o.sweep.edit().conicFactor = conic;
   o.sturm = sturm;
   return o;
 }
@@ -47,14 +47,14 @@ Object text(const std::string &s, Vec3 first, Vec3 second, double dimension, dou
             uint8_t vAlign, double conic) {
   Object o{};
   o.kind = Object::Kind::Text;
-  o.text = s;
-  o.font = IMAGIN_TEST_FONT;
+  o.sweep.edit().text = s;
+  o.sweep.edit().font = IMAGIN_TEST_FONT;
   o.points = {first, second};
   o.scalars = {dimension};
-  o.spacing = spacing;
-  o.hAlignment = hAlign;
-  o.vAlignment = vAlign;
-  o.conicFactor = conic;
+  o.sweep.edit().spacing = spacing;
+  o.sweep.edit().hAlignment = hAlign;
+  o.sweep.edit().vAlignment = vAlign;
+  o.sweep.edit().conicFactor = conic;
   return o;
 }
 
@@ -157,17 +157,17 @@ void transformObject(Object &o, double scale, Vec3 offset) {
   case Object::Kind::Plane: o.points[0] = P(o.points[0]); break;
   case Object::Kind::Prism:
     for (Vec3 &p : o.points) p = P(p);
-    for (Curve2D &c : o.curves)
+    for (Curve2D &c : o.sweep.edit().curves)
       for (int k = 0; k < 4; ++k) c.x[k] *= scale, c.y[k] *= scale;
     break;
   case Object::Kind::Sor:
     for (Vec3 &p : o.points) p = P(p);
-    for (auto &pt : o.profile) pt.second *= scale;   // positions are rescaled to the height anyway
+    for (auto &pt : o.sweep.edit().profile) pt.second *= scale;   // positions are rescaled to the height anyway
     break;
   case Object::Kind::Text:
     for (Vec3 &p : o.points) p = P(p);
     o.scalars[0] *= scale;
-    o.spacing *= 1;   // in em: scales with the dimension already
+    o.sweep.edit().spacing *= 1;   // in em: scales with the dimension already
     break;
   case Object::Kind::Sphere:
     o.points[0] = P(o.points[0]);

@@ -200,11 +200,11 @@ TEST(Prism, PathErrorsAreReported) {
   Object o{};
   o.kind = Object::Kind::Prism;
   o.points = {{0, 0, 0}, {0, 0, 1}};
-  o.curves = square(0, 0, 1, 1);
-  o.conicFactor = 1.5;
+  o.sweep.edit().curves = square(0, 0, 1, 1);
+  o.sweep.edit().conicFactor = 1.5;
   std::string why;
   EXPECT_EQ(makePrismShape(o, why), nullptr);
-  o.conicFactor = 0.5;
+  o.sweep.edit().conicFactor = 0.5;
   EXPECT_NE(makePrismShape(o, why), nullptr);
 }
 

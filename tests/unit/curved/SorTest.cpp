@@ -56,7 +56,7 @@ Object sorObject(Vec3 base, Vec3 cap, Profile profile, bool closed = true) {
   Object o{};
   o.kind = Object::Kind::Sor;
   o.points = {base, cap};
-  o.profile = std::move(profile);
+  o.sweep.edit().profile = std::move(profile);
   o.closure = closed ? Closure::Closed : Closure::Open;
   return o;
 }

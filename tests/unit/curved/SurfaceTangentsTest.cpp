@@ -146,11 +146,11 @@ TEST(SurfaceTangents, SurfaceOfRevolutionSides) {
 TEST(SurfaceTangents, TextWalls) {
   Object o{};
   o.kind = Object::Kind::Text;
-  o.text = "Sg&";
-  o.font = IMAGIN_TEST_FONT;
+  o.sweep.edit().text = "Sg&";
+  o.sweep.edit().font = IMAGIN_TEST_FONT;
   o.points = {{0, 0, 0}, {0, 0.4, 0}};
   o.scalars = {1};
-  o.conicFactor = 0.7;
+  o.sweep.edit().conicFactor = 0.7;
   std::string why;
   auto text = makeTextShape(o, why);
   ASSERT_NE(text, nullptr) << why;

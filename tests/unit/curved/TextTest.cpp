@@ -21,15 +21,15 @@ Object textObject(const std::string &text, double dimension = 1, uint8_t h = 0, 
                   double spacing = 0, double conic = 1) {
   Object o{};
   o.kind = Object::Kind::Text;
-  o.text = text;
-  o.font = kFont;
+  o.sweep.edit().text = text;
+  o.sweep.edit().font = kFont;
   // From z = 1 down to z = 0: read from above, glyph (x, y) is world (x, y).
   o.points = {{0, 0, 1}, {0, 0, 0}};
   o.scalars = {dimension};
-  o.hAlignment = h;
-  o.vAlignment = v;
-  o.spacing = spacing;
-  o.conicFactor = conic;
+  o.sweep.edit().hAlignment = h;
+  o.sweep.edit().vAlignment = v;
+  o.sweep.edit().spacing = spacing;
+  o.sweep.edit().conicFactor = conic;
   return o;
 }
 
@@ -279,7 +279,7 @@ TEST(Text, ThicknessIsTheFirstToSecondPoint) {
 TEST(Text, FactoryErrors) {
   std::string why;
   Object missing = textObject("A");
-  missing.font = "/nonexistent/font.ttf";
+  missing.sweep.edit().font = "/nonexistent/font.ttf";
   EXPECT_EQ(makeTextShape(missing, why), nullptr);
   EXPECT_NE(why.find("font"), std::string::npos) << why;
   EXPECT_EQ(makeTextShape(textObject("   "), why), nullptr);
@@ -287,7 +287,7 @@ TEST(Text, FactoryErrors) {
   EXPECT_EQ(makeTextShape(textObject("A", 0), why), nullptr);
   EXPECT_NE(why.find("dimension"), std::string::npos) << why;
   Object notAFont = textObject("A");
-  notAFont.font = __FILE__;
+  notAFont.sweep.edit().font = __FILE__;
   EXPECT_EQ(makeTextShape(notAFont, why), nullptr);
   // Characters 128 … 255 (from \ddd codes) map through Latin-1: \351 is é.
   GlyphLayout layout;

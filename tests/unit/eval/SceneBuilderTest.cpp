@@ -399,8 +399,8 @@ TEST(SceneBuilder, FilesAreResolvedThroughTheSearchPath) {
   text("missing.ttf");
   Scene s = e.finish();
   ASSERT_EQ(s.objects.size(), 1u);
-  EXPECT_EQ(s.objects[0].text, "AB\\999");
-  EXPECT_EQ(fs::path(s.objects[0].font), dir / "test.ttf");
+  EXPECT_EQ(s.objects[0].sweep->text, "AB\\999");
+  EXPECT_EQ(fs::path(s.objects[0].sweep->font), dir / "test.ttf");
   ASSERT_EQ(e.cap.errors.size(), 1u);
   EXPECT_EQ(e.cap.errors[0].loc, 3u);
   EXPECT_EQ(e.cap.errors[0].message.rfind("font file 'missing.ttf' was not found", 0), 0u)

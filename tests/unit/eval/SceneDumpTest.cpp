@@ -108,8 +108,8 @@ TEST(SceneDump, NegativeZeroAndStrings) {
   Scene s;
   Object t;
   t.kind = Object::Kind::Text;
-  t.text = "a\"b\\\x01";
-  t.font = "/f.ttf";
+  t.sweep.edit().text = "a\"b\\\x01";
+  t.sweep.edit().font = "/f.ttf";
   t.points = {{-0.0, 0, 0}, {1, 0, 0}};
   t.scalars = {1};
   s.objects.push_back(t);

@@ -98,8 +98,8 @@ std::unique_ptr<Shape> shapeOf(Object::Kind kind, std::vector<Vec3> points, std:
                                Closure closure = Closure::Closed) {
   Object o;
   o.kind = kind;
-  o.points = std::move(points);
-  o.scalars = std::move(scalars);
+  o.points.assign(points.data(), points.data() + points.size());
+  o.scalars.assign(scalars.data(), scalars.data() + scalars.size());
   o.closure = closure;
   std::string why;
   auto s = makeShape(o, why);

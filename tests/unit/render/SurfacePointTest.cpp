@@ -152,8 +152,8 @@ TEST(SurfacePoint, SurfaceNormalIsSurfaceWithoutCoordinates) {
   auto object = [](Object::Kind kind, std::vector<Vec3> points, std::vector<double> scalars) {
     Object o{};
     o.kind = kind;
-    o.points = std::move(points);
-    o.scalars = std::move(scalars);
+    o.points.assign(points.data(), points.data() + points.size());
+    o.scalars.assign(scalars.data(), scalars.data() + scalars.size());
     return o;
   };
   std::vector<Object> objects = {
@@ -163,7 +163,7 @@ TEST(SurfacePoint, SurfaceNormalIsSurfaceWithoutCoordinates) {
       object(Object::Kind::Torus, {{0, 0, 0}, {0.2, 0.1, 1}}, {1.0, 0.35}),
   };
   Object sor = object(Object::Kind::Sor, {{0, 0, -1}, {0, 0, 1}}, {});
-  sor.profile = {{0, 0.5}, {0.3, 0.9}, {0.7, 0.6}, {1, 0.8}};
+  sor.sweep.edit().profile = {{0, 0.5}, {0.3, 0.9}, {0.7, 0.6}, {1, 0.8}};
   objects.push_back(sor);
 
   std::mt19937_64 rng(5);

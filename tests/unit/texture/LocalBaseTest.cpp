@@ -127,7 +127,7 @@ TEST(LocalBase, SurfaceOfRevolutionRimsFromItsProfile) {
   Object o{};
   o.kind = Object::Kind::Sor;
   o.points = {{0, 0, 0}, {0, 0, 4}};
-  o.profile = {{0, 0}, {1, 0.5}, {2, 1}, {3, 0.8}, {4, 0}};   // drawn from 0.5 to 0.8
+  o.sweep.edit().profile = {{0, 0}, {1, 0.5}, {2, 1}, {3, 0.8}, {4, 0}};   // drawn from 0.5 to 0.8
   ImgHit top = hitAt({0, 0.3, 4}, 1);
   Vec3 du, dv;
   bool ok;

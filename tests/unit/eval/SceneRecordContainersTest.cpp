@@ -1,0 +1,119 @@
+// The containers that keep scene records small: InlineVector (elements in the
+// record up to N, then on the heap) and OutOfLine (a rarely used part shared
+// by copies, copied on the first change).
+#include "runtime/math/Vec3.h"
+#include "runtime/scene/InlineVector.h"
+#include "runtime/scene/Scene.h"
+#include "runtime/scene/SharedValue.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace {
+
+using namespace imagin;
+
+TEST(InlineVector, HoldsUpToNInsideAndMoreOnTheHeap) {
+  InlineVector<double, 2> v;
+  EXPECT_TRUE(v.empty());
+  EXPECT_EQ(v.capacity(), 2u);
+  v.push_back(1);
+  v.push_back(2);
+  const double *inside = v.data();
+  EXPECT_EQ(v.capacity(), 2u);
+  v.push_back(3);   // the third goes to the heap, the first two with it
+  EXPECT_GT(v.capacity(), 2u);
+  EXPECT_NE(v.data(), inside);
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[0], 1);
+  EXPECT_EQ(v[1], 2);
+  EXPECT_EQ(v[2], 3);
+  for (int i = 4; i <= 100; ++i) v.push_back(i);
+  ASSERT_EQ(v.size(), 100u);
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(v[i], i + 1);
+  EXPECT_EQ(v.back(), 100);
+  EXPECT_THROW(v.at(100), std::out_of_range);
+}
+
+TEST(InlineVector, CopiesMovesAndComparesByValue) {
+  InlineVector<Vec3, 1> one{{1, 2, 3}};
+  InlineVector<Vec3, 1> three{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  InlineVector<Vec3, 1> copy = three;
+  EXPECT_EQ(copy, three);
+  EXPECT_NE(copy.data(), three.data());   // its own heap block
+  copy[0] = {9, 9, 9};
+  EXPECT_EQ(three[0], Vec3(1, 0, 0));
+  EXPECT_NE(copy, three);
+
+  InlineVector<Vec3, 1> moved = std::move(three);
+  ASSERT_EQ(moved.size(), 3u);
+  EXPECT_EQ(moved[2], Vec3(0, 0, 1));
+  EXPECT_TRUE(three.empty());   // NOLINT(bugprone-use-after-move): a move leaves it empty
+  three = one;                  // and usable
+  EXPECT_EQ(three, one);
+
+  InlineVector<Vec3, 1> movedInline = std::move(one);
+  ASSERT_EQ(movedInline.size(), 1u);
+  EXPECT_EQ(movedInline[0], Vec3(1, 2, 3));
+
+  moved = {{5, 5, 5}};   // back to one element: it fits its heap block
+  ASSERT_EQ(moved.size(), 1u);
+  EXPECT_EQ(moved[0], Vec3(5, 5, 5));
+  moved = moved;   // self-assignment keeps it
+  EXPECT_EQ(moved[0], Vec3(5, 5, 5));
+}
+
+TEST(InlineVector, PushBackOfItsOwnElementWhileGrowing) {
+  InlineVector<double, 1> v{7};
+  v.push_back(v[0]);   // the element is read before the inline storage becomes a heap pointer
+  v.push_back(v[1]);
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[0], 7);
+  EXPECT_EQ(v[1], 7);
+  EXPECT_EQ(v[2], 7);
+  v.resize(5, -1);
+  EXPECT_EQ(v[4], -1);
+  v.assign(v.begin() + 1, v.begin() + 3);   // from its own elements
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[0], 7);
+  EXPECT_EQ(v[1], 7);
+}
+
+TEST(InlineVector, ASphereCarriesItsCentreAndRadiusInItsRecord) {
+  // The reason the container exists: no heap block for a sphere's geometry,
+  // and 8 bytes of bookkeeping besides the inline elements.
+  EXPECT_EQ(sizeof(InlineVector<Vec3, 1>), sizeof(Vec3) + 8);
+  EXPECT_EQ(sizeof(InlineVector<double, 2>), 2 * sizeof(double) + 8);
+  Object o;
+  o.points = {{1, 2, 3}};
+  o.scalars = {0.5};
+  EXPECT_EQ(static_cast<const void *>(o.points.data()), static_cast<const void *>(&o.points));
+  EXPECT_EQ(static_cast<const void *>(o.scalars.data()), static_cast<const void *>(&o.scalars));
+}
+
+TEST(OutOfLine, DefaultIsNullAndCopiesShareUntilOneEdits) {
+  Object a;
+  EXPECT_TRUE(a.sweep.empty());
+  EXPECT_EQ(a.sweep->conicFactor, 1);   // reading the default stores nothing
+  EXPECT_TRUE(a.sweep.empty());
+  a.sweep.edit().text = "abc";
+  EXPECT_FALSE(a.sweep.empty());
+
+  Object b = a;   // shares a's sweep
+  EXPECT_EQ(&b.sweep.get(), &a.sweep.get());
+  b.sweep.edit().text = "xyz";   // copied first
+  EXPECT_NE(&b.sweep.get(), &a.sweep.get());
+  EXPECT_EQ(a.sweep->text, "abc");
+  EXPECT_EQ(b.sweep->text, "xyz");
+
+  const Sweep *own = &b.sweep.get();
+  b.sweep.edit().spacing = 2;   // held alone now: changed in place
+  EXPECT_EQ(&b.sweep.get(), own);
+  EXPECT_EQ(b.sweep->text, "xyz");
+}
+
+} // namespace
