@@ -8,11 +8,28 @@ namespace imagin {
 
 namespace {
 
+// A texture layer's user function id. Its pattern is shared by the layers
+// copied from one another (SharedValue.h's OutOfLine), so storing the id it
+// already has leaves the pattern shared; storing another one copies it.
+struct PatternFunctionId {
+  OutOfLine<TexturePattern> &pattern;
+  int64_t value() const { return pattern->function.userFunction; }
+};
+
+int64_t fieldValue(int32_t v) { return v; }
+int64_t fieldValue(uint32_t v) { return v; }
+int64_t fieldValue(const PatternFunctionId &f) { return f.value(); }
+void storeField(int32_t &v, int64_t w) { v = static_cast<int32_t>(w); }
+void storeField(uint32_t &v, int64_t w) { v = static_cast<uint32_t>(w); }
+void storeField(PatternFunctionId f, int64_t w) {
+  if (f.value() != int64_t(static_cast<uint32_t>(w))) f.pattern.edit().function.userFunction = static_cast<uint32_t>(w);
+}
+
 // The bound fields of one object (not its children), in a fixed order.
 template <class F> void fieldsOf(Object &o, F &&field) {
   field(o.textureShader);
   field(o.bumpsShader);
-  for (TextureLayer &l : o.textures) field(l.function.userFunction);
+  for (TextureLayer &l : o.textures) field(PatternFunctionId{l.pattern});
   for (BumpsLayer &l : o.bumps) field(l.function.userFunction);
 }
 
@@ -26,7 +43,7 @@ template <class F> void eachObject(std::vector<Object> &objects, F &&visit) {
 
 std::vector<int64_t> recordOf(Object &o) {
   std::vector<int64_t> r;
-  fieldsOf(o, [&](auto &v) { r.push_back(int64_t(v)); });
+  fieldsOf(o, [&](auto &&v) { r.push_back(fieldValue(v)); });
   return r;
 }
 
@@ -92,11 +109,11 @@ bool applyShaderBindings(std::string_view encoded, Scene &scene) {
       const Run &r = runs[run];
       if (pass == 0) {
         size_t n = 0;
-        fieldsOf(o, [&](auto &) { ++n; });
+        fieldsOf(o, [&](auto &&) { ++n; });
         fits = n == r.count;
       } else {
         size_t k = r.first;
-        fieldsOf(o, [&](auto &v) { v = static_cast<std::remove_reference_t<decltype(v)>>(words[k++]); });
+        fieldsOf(o, [&](auto &&v) { storeField(v, words[k++]); });
       }
       if (--left == 0 && ++run < runs.size()) left = runs[run].repeat;
     });

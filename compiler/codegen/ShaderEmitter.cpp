@@ -79,21 +79,21 @@ public:
     u(static_cast<uint64_t>(l.op));
     u(static_cast<uint64_t>(l.side));
     color(l.color1);
-    color(l.color2);
-    d(l.width);
-    u(l.map.items.size());
-    for (const ColorMap::Item &item : l.map.items) {
+    color(l.pattern->color2);
+    d(l.pattern->width);
+    u(l.pattern->map.items.size());
+    for (const ColorMap::Item &item : l.pattern->map.items) {
       d(item.position);
       color(item.color);
     }
-    u(static_cast<uint64_t>(l.map.interpolation));
-    function(l.function);
-    noise(l.noise);
+    u(static_cast<uint64_t>(l.pattern->map.interpolation));
+    function(l.pattern->function);
+    noise(l.pattern->noise);
     affine(l.transform->backward);
-    s(l.file);
-    d(l.resolution);
-    u(l.mosaic);
-    u(static_cast<uint64_t>(l.interpolation));
+    s(l.pattern->file);
+    d(l.pattern->resolution);
+    u(l.pattern->mosaic);
+    u(static_cast<uint64_t>(l.pattern->interpolation));
   }
   void layer(const BumpsLayer &l) {
     u(static_cast<uint64_t>(l.kind));
@@ -349,8 +349,13 @@ void ShaderBuilder::specializeTextures(Object &object) {
 }
 
 bool ShaderBuilder::specialize(Object &object, std::string &error) {
-  for (TextureLayer &layer : object.textures)
-    if (!specializeFunction(layer.function, false, error)) return false;
+  for (TextureLayer &layer : object.textures) {
+    // Through a copy: the pattern (shared with the layers copied from this
+    // one) is changed only where the function is.
+    TextureFunction function = layer.pattern->function;
+    if (!specializeFunction(function, false, error)) return false;
+    if (function.userFunction != layer.pattern->function.userFunction) layer.pattern.edit().function = std::move(function);
+  }
   for (BumpsLayer &layer : object.bumps)
     if (!specializeFunction(layer.function, true, error)) return false;
   // Composites and CSG pass their textures down to their leaves, which are

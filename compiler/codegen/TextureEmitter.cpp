@@ -14,7 +14,7 @@ bool textureStackIsCompilable(const std::vector<TextureLayer> &layers) {
   for (const TextureLayer &l : layers) {
     if (l.kind == TextureLayer::Kind::ColorMap || l.kind == TextureLayer::Kind::SurfaceColorMap) {
       std::vector<double> positions;
-      for (const ColorMap::Item &item : l.map.items) positions.push_back(item.position);
+      for (const ColorMap::Item &item : l.pattern->map.items) positions.push_back(item.position);
       if (!mapIsCompilable(positions)) return false;
     }
   }
@@ -66,21 +66,21 @@ bool TextureBuilder::layerColor(const TextureLayer &layer, LayerColor &out) {
   case TextureLayer::Kind::Solid: out.color = constant(layer.color1); return true;
   case TextureLayer::Kind::Checker: {
     V3 q = c_.point(layer.transform->backward, c_.hitObject());
-    out.color = c_.select(evenCell(q.x, q.y, q.z, layer.width), constant(layer.color1), constant(layer.color2));
+    out.color = c_.select(evenCell(q.x, q.y, q.z, layer.pattern->width), constant(layer.color1), constant(layer.pattern->color2));
     return true;
   }
   case TextureLayer::Kind::SurfaceChecker: {
     V3 q = c_.point(layer.transform->backward, c_.hitSurface());
-    out.color = c_.select(evenCell(q.x, q.y, c_.num(0), layer.width), constant(layer.color1),
-                          constant(layer.color2));
+    out.color = c_.select(evenCell(q.x, q.y, c_.num(0), layer.pattern->width), constant(layer.color1),
+                          constant(layer.pattern->color2));
     return true;
   }
   case TextureLayer::Kind::ColorMap:
   case TextureLayer::Kind::SurfaceColorMap: {
     V3 q = c_.texturePoint(layer.transform, layer.kind == TextureLayer::Kind::SurfaceColorMap);
     llvm::Value *v = nullptr;
-    if (!c_.mapInput(layer.function, layer.noise, q, users_, v, nullptr)) return false;
-    out.color = c_.colorMap(layer.map, v);
+    if (!c_.mapInput(layer.pattern->function, layer.pattern->noise, q, users_, v, nullptr)) return false;
+    out.color = c_.colorMap(layer.pattern->map, v);
     return true;
   }
   case TextureLayer::Kind::Bitmap: {
@@ -88,9 +88,9 @@ bool TextureBuilder::layerColor(const TextureLayer &layer, LayerColor &out) {
     llvm::Value *rgb = c_.entryAlloca(llvm::ArrayType::get(c_.f64(), 3));
     llvm::Type *i32 = b.getInt32Ty();
     out.coverage = c_.call(AbiFn::img_texture_bitmap,
-                           {c_.state().string(layer.file), q.x, q.y, c_.num(layer.resolution),
-                            llvm::ConstantInt::get(i32, layer.mosaic ? 1 : 0),
-                            llvm::ConstantInt::get(i32, static_cast<uint32_t>(layer.interpolation)), rgb});
+                           {c_.state().string(layer.pattern->file), q.x, q.y, c_.num(layer.pattern->resolution),
+                            llvm::ConstantInt::get(i32, layer.pattern->mosaic ? 1 : 0),
+                            llvm::ConstantInt::get(i32, static_cast<uint32_t>(layer.pattern->interpolation)), rgb});
     out.color = c_.load3(rgb);
     return true;
   }

@@ -121,24 +121,35 @@ struct TextureFunction {
   std::vector<double> captures;          // values of the template parameters it reads
 };
 
-struct TextureLayer {
-  enum class Kind : uint8_t { Solid, Checker, SurfaceChecker, ColorMap, SurfaceColorMap, Bitmap } kind;
-  enum class Op : uint8_t { Add, Sub, Mul, Only } op = Op::Add;
-  Side side = Side::Both;
-  Color color1, color2;                  // solid: color1
+// What a texture layer other than a solid colour needs besides its first
+// colour: the checker's second colour and width, the color map with its
+// function and noise, the bitmap. Out of line (TextureLayer::pattern).
+struct TexturePattern {
+  Color color2;
   double width = 1;                      // checker tile size
   ColorMap map;
   TextureFunction function;
   std::optional<Noise> noise;
-  SharedValue<Transform> transform;      // textureFromObject is transform->backward
   std::string file;                      // bitmap, resolved path
   double resolution = 100;               // pixels per unit
   bool mosaic = false;
   Interpolation interpolation = Interpolation::Linear;
-  SceneLoc loc;
   // Bitmap: the decoded file, shared by every layer naming it, attached by
-  // loadSceneBitmaps (runtime/texture/SceneBitmaps.h); null: looked up when rendering.
-  std::shared_ptr<const BitmapImage> bitmap;
+  // loadSceneBitmaps (runtime/texture/SceneBitmaps.h) to the pattern that
+  // layers copied from one another share; null: looked up when rendering.
+  mutable std::shared_ptr<const BitmapImage> bitmap;
+};
+
+// 64 bytes: the layers of a loop's 10^6 spheres, each its own solid colour,
+// were 240 bytes each before the pattern went out of line.
+struct TextureLayer {
+  enum class Kind : uint8_t { Solid, Checker, SurfaceChecker, ColorMap, SurfaceColorMap, Bitmap } kind;
+  enum class Op : uint8_t { Add, Sub, Mul, Only } op = Op::Add;
+  Side side = Side::Both;
+  SceneLoc loc;
+  Color color1;                          // solid: the colour; checker: the first
+  SharedValue<Transform> transform;      // textureFromObject is transform->backward
+  OutOfLine<TexturePattern> pattern;     // empty for a solid layer
 };
 
 struct BumpsLayer {
@@ -185,6 +196,13 @@ struct Object {
     Parallelepiped, Box, Pyramid3, Pyramid4, TriangularPrism, Text,
     Composite, Merge, Intersection, Difference, Extraction, Cut,
   } kind;
+  // The one-byte fields are together here, in the record's first word (a
+  // record of 10^6 is 16 bytes smaller than with each beside its kin):
+  Closure closure = Closure::Closed;     // the ends of cylinders, cones and swept objects
+  bool hasMaterial = false;              // false: the default material
+  LocalBase localBase = LocalBase::Side;
+  bool shadows = true;
+  bool sturm = false;
 
   // Geometry, in object space, as written. Meaning by kind:
   //   plane: points[0] position, points[1] normal
@@ -200,22 +218,17 @@ struct Object {
   //   text: points[0] first, points[1] second, scalars[0] dimension, sweep's text, font, …
   InlineVector<Vec3, 1> points;
   InlineVector<double, 2> scalars;
-  Closure closure = Closure::Closed;
   OutOfLine<Sweep> sweep;                // prism, sor, text
 
   std::vector<Object> children;          // composite items; CSG: exactly two
 
-  // Resolved modifiers.
+  // Resolved modifiers (with hasMaterial, localBase, shadows and sturm above).
   // Out of line (SharedValue.h): most objects of a large scene carry the
   // identity and share one material.
   SharedValue<Transform> worldFromObject;   // composed with every enclosing transform
   SharedValue<Material> material;
-  bool hasMaterial = false;              // false: the default material
   std::vector<TextureLayer> textures;    // empty: white
   std::vector<BumpsLayer> bumps;
-  LocalBase localBase = LocalBase::Side;
-  bool shadows = true;
-  bool sturm = false;
   // Compiled shading (ShaderABI.h), assigned by the code generator; -1: the
   // runtime's generic evaluation of `textures` / `bumps`.
   int32_t textureShader = -1, bumpsShader = -1;

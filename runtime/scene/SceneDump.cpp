@@ -253,21 +253,21 @@ public:
     case TextureLayer::Kind::Checker:
     case TextureLayer::Kind::SurfaceChecker:
       s += std::string(L.kind == TextureLayer::Kind::Checker ? "checker" : "surface_checker") + " color1 " +
-           col(L.color1) + " color2 " + col(L.color2) + " width " + num(L.width);
+           col(L.color1) + " color2 " + col(L.pattern->color2) + " width " + num(L.pattern->width);
       break;
     case TextureLayer::Kind::ColorMap:
     case TextureLayer::Kind::SurfaceColorMap:
       s += std::string(L.kind == TextureLayer::Kind::ColorMap ? "colormap" : "surface_colormap") +
-           " interpolation " + interpName(L.map.interpolation) + function(L.function) + noise(L.noise);
+           " interpolation " + interpName(L.pattern->map.interpolation) + function(L.pattern->function) + noise(L.pattern->noise);
       break;
     case TextureLayer::Kind::Bitmap:
-      s += "bitmap file " + quoted(L.file) + " resolution " + num(L.resolution) + " mosaic " + onOff(L.mosaic) +
-           " interpolation " + interpName(L.interpolation);
+      s += "bitmap file " + quoted(L.pattern->file) + " resolution " + num(L.pattern->resolution) + " mosaic " + onOff(L.pattern->mosaic) +
+           " interpolation " + interpName(L.pattern->interpolation);
       break;
     }
     line(indent, s + transformSuffix(L.transform));
     if (L.kind == TextureLayer::Kind::ColorMap || L.kind == TextureLayer::Kind::SurfaceColorMap)
-      colorItems(indent + 2, L.map);
+      colorItems(indent + 2, L.pattern->map);
   }
 
   void bumps(int indent, const BumpsLayer &L) {

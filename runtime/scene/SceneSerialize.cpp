@@ -340,22 +340,30 @@ template <class A, class T> void io(A &a, SharedValue<T> &v) {
   if constexpr (A::reading) v = a.interned(value);
 }
 
+// The pattern's fields around the transform, in the order they had when they
+// were the layer's own (the format kept it); read back, a pattern is stored
+// for the layers that are not solid.
 template <class A> void io(A &a, TextureLayer &L) {
   a.en(L.kind, 6);
   a.en(L.op, 4);
   a.en(L.side, 3);
   io(a, L.color1);
-  io(a, L.color2);
-  a.f64(L.width);
-  io(a, L.map);
-  io(a, L.function);
-  io(a, L.noise);
+  TexturePattern read;
+  // Writers only read through the reference.
+  TexturePattern &p = A::reading ? read : const_cast<TexturePattern &>(L.pattern.get());
+  io(a, p.color2);
+  a.f64(p.width);
+  io(a, p.map);
+  io(a, p.function);
+  io(a, p.noise);
   io(a, L.transform);
-  a.str(L.file);
-  a.f64(L.resolution);
-  a.flag(L.mosaic);
-  a.en(L.interpolation, 3);
+  a.str(p.file);
+  a.f64(p.resolution);
+  a.flag(p.mosaic);
+  a.en(p.interpolation, 3);
   io(a, L.loc);
+  if constexpr (A::reading)
+    if (L.kind != TextureLayer::Kind::Solid) L.pattern = std::move(read);
 }
 
 template <class A> void io(A &a, BumpsLayer &L) {

@@ -15,7 +15,7 @@ public:
 
   void object(Object &o) {
     for (TextureLayer &l : o.textures)
-      if (l.kind == TextureLayer::Kind::Bitmap) l.bitmap = decoded(l.file, l.loc.locId);
+      if (l.kind == TextureLayer::Kind::Bitmap) l.pattern->bitmap = decoded(l.pattern->file, l.loc.locId);
     for (BumpsLayer &l : o.bumps)
       if (l.kind == BumpsLayer::Kind::Bitmap) l.bitmap = decoded(l.file, l.loc.locId);
     for (Object &child : o.children) object(child);

@@ -30,10 +30,10 @@ bool evenCell(double x, double y, double z, double width) {
 }
 
 LayerColor bitmapLayerColor(const TextureLayer &layer, const ImgHit &hit) {
-  const BitmapImage *image = layerBitmap(layer.bitmap, layer.file);
+  const BitmapImage *image = layerBitmap(layer.pattern->bitmap, layer.pattern->file);
   if (!image) return {};
   Vec3 q = texturePoint(layer.transform, true, hit);
-  BitmapStencil s = bitmapStencil(*image, q.x, q.y, layer.resolution, layer.mosaic, layer.interpolation);
+  BitmapStencil s = bitmapStencil(*image, q.x, q.y, layer.pattern->resolution, layer.pattern->mosaic, layer.pattern->interpolation);
   if (!s.inside) return {};
   LayerColor out;
   out.color = bitmapColor(*image, s, &out.coverage);
@@ -88,11 +88,11 @@ LayerColor textureLayerColor(const TextureLayer &layer, const ImgHit &hit, const
   case TextureLayer::Kind::Solid: return {layer.color1, 1};
   case TextureLayer::Kind::Checker: {
     Vec3 q = toTexture.point(object);
-    return {evenCell(q.x, q.y, q.z, layer.width) ? layer.color1 : layer.color2, 1};
+    return {evenCell(q.x, q.y, q.z, layer.pattern->width) ? layer.color1 : layer.pattern->color2, 1};
   }
   case TextureLayer::Kind::SurfaceChecker: {
     Vec3 q = toTexture.point(surface);
-    return {evenCell(q.x, q.y, 0, layer.width) ? layer.color1 : layer.color2, 1};
+    return {evenCell(q.x, q.y, 0, layer.pattern->width) ? layer.color1 : layer.pattern->color2, 1};
   }
   case TextureLayer::Kind::ColorMap:
   case TextureLayer::Kind::SurfaceColorMap:

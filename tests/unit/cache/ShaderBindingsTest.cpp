@@ -15,9 +15,9 @@ namespace {
 TextureLayer userLayer(uint32_t function) {
   TextureLayer l{};
   l.kind = TextureLayer::Kind::ColorMap;
-  l.function.kind = TextureFunction::Kind::User;
-  l.function.userFunction = function;
-  l.function.captures = {1.5, 2.5};
+  l.pattern.edit().function.kind = TextureFunction::Kind::User;
+  l.pattern.edit().function.userFunction = function;
+  l.pattern.edit().function.captures = {1.5, 2.5};
   return l;
 }
 
@@ -46,12 +46,12 @@ Scene evaluatedScene() {
 Scene compiledFrom(Scene s) {
   for (size_t i = 0; i < 50; ++i) {
     s.objects[i].textureShader = 0;
-    s.objects[i].textures[0].function.userFunction = 7;
+    s.objects[i].textures[0].pattern.edit().function.userFunction = 7;
   }
   Object &c = s.objects[50];
   c.children[0].textureShader = 1;
-  c.children[0].textures[0].function.userFunction = 8;
-  c.children[0].textures[1].function.userFunction = 7;
+  c.children[0].textures[0].pattern.edit().function.userFunction = 8;
+  c.children[0].textures[1].pattern.edit().function.userFunction = 7;
   c.children[1].bumpsShader = 0;
   c.children[1].bumps[0].function.userFunction = 9;
   return s;
@@ -68,6 +68,21 @@ TEST(ShaderBindings, AppliedToTheEvaluatedSceneTheyGiveTheCompiledScene) {
   ASSERT_TRUE(applyShaderBindings(bindings, scene));
   EXPECT_EQ(serializeScene(scene), serializeScene(compiled));
   EXPECT_NE(serializeScene(evaluated), serializeScene(compiled));
+}
+
+// A texture layer's pattern is shared by the copies of its layer: a binding
+// that stores the function id it already has must not copy it.
+TEST(ShaderBindings, AnUnchangedFunctionIdLeavesTheSharedPatternShared) {
+  const Scene evaluated = evaluatedScene();
+  Scene scene = evaluated;   // every layer's pattern shared with `evaluated`
+  ASSERT_TRUE(applyShaderBindings(encodeShaderBindings(evaluated), scene));
+  for (size_t i = 0; i < 50; ++i)
+    EXPECT_EQ(&scene.objects[i].textures[0].pattern.get(), &evaluated.objects[i].textures[0].pattern.get());
+  // One that changes it copies it, and only the bound scene sees the change.
+  ASSERT_TRUE(applyShaderBindings(encodeShaderBindings(compiledFrom(evaluated)), scene));
+  EXPECT_NE(&scene.objects[0].textures[0].pattern.get(), &evaluated.objects[0].textures[0].pattern.get());
+  EXPECT_EQ(scene.objects[0].textures[0].pattern->function.userFunction, 7u);
+  EXPECT_EQ(evaluated.objects[0].textures[0].pattern->function.userFunction, 3u);
 }
 
 TEST(ShaderBindings, ASceneOfAnotherShapeIsRefusedAndLeftAlone) {
@@ -94,6 +109,6 @@ TEST(SceneFingerprint, FollowsTheSerialisedForm) {
   shader.objects[50].children[1].bumpsShader = 2;   // a nested field
   EXPECT_NE(fingerprintScene(s), fingerprintScene(shader));
   Scene captures = s;
-  captures.objects[3].textures[0].function.captures[1] = 2.5000000000000004;
+  captures.objects[3].textures[0].pattern.edit().function.captures[1] = 2.5000000000000004;
   EXPECT_NE(fingerprintScene(s), fingerprintScene(captures));
 }

@@ -43,9 +43,9 @@ struct ShaderScene {
     mapped.kind = Object::Kind::Sphere;
     TextureLayer map;
     map.kind = TextureLayer::Kind::ColorMap;
-    map.function.kind = TextureFunction::Kind::User;
-    map.function.userFunction = wave;
-    map.function.captures = {3, -0.5};
+    map.pattern.edit().function.kind = TextureFunction::Kind::User;
+    map.pattern.edit().function.userFunction = wave;
+    map.pattern.edit().function.captures = {3, -0.5};
     mapped.textures.push_back(map);
     scene.objects.push_back(mapped);
   }
@@ -89,7 +89,7 @@ TEST(Shaders, FixedCapturesAreFoldedIntoAVariant) {
   std::string error;
   auto compiled = jitCompile(s.input(), CodegenOptions{}, error);
   ASSERT_TRUE(compiled) << error;
-  const TextureFunction &fn = compiled->staticScene()->objects[1].textures[0].function;
+  const TextureFunction &fn = compiled->staticScene()->objects[1].textures[0].pattern->function;
   ASSERT_GE(fn.userFunction, s.m.functions.size());   // a variant, past the module's functions
   const ShaderTable &t = *compiled->descriptor().shaders;
   ASSERT_LT(fn.userFunction, t.user_count);
@@ -112,7 +112,7 @@ TEST(Shaders, NoSpecializeKeepsTheGenericPath) {
   auto compiled = jitCompile(s.input(), options, error);
   ASSERT_TRUE(compiled) << error;
   EXPECT_EQ(compiled->staticScene()->objects[0].textureShader, -1);
-  EXPECT_EQ(compiled->staticScene()->objects[1].textures[0].function.userFunction, s.wave);
+  EXPECT_EQ(compiled->staticScene()->objects[1].textures[0].pattern->function.userFunction, s.wave);
   EXPECT_EQ(compiled->descriptor().shaders->texture_count, 0u);
 }
 

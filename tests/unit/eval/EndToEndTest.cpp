@@ -129,8 +129,8 @@ sphere { [0, 0, 0], 1, texture Wood(3) }
   ASSERT_TRUE(r.compiled) << r.diagnostics;
   ASSERT_TRUE(r.ran) << (r.errors.empty() ? "" : r.errors[0]);
   const TextureLayer &L = r.scene.objects[0].textures.at(0);
-  EXPECT_EQ(L.function.kind, TextureFunction::Kind::User);
-  EXPECT_EQ(L.function.captures, std::vector<double>{3});
+  EXPECT_EQ(L.pattern->function.kind, TextureFunction::Kind::User);
+  EXPECT_EQ(L.pattern->function.captures, std::vector<double>{3});
 }
 
 TEST(EndToEnd, BuilderChecksReportTheSceneLine) {

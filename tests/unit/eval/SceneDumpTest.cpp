@@ -59,16 +59,16 @@ Scene sampleScene() {
   box.material.edit().refractionIndex = 1.33;
   TextureLayer layer{};
   layer.kind = TextureLayer::Kind::ColorMap;
-  layer.map.items = {{0, {1, 0, 0}}, {0.5, {0, 0, 1}}};
-  layer.map.interpolation = Interpolation::Cosine;
-  layer.function.kind = TextureFunction::Kind::User;
-  layer.function.userFunction = 3;
-  layer.function.captures = {2};
+  layer.pattern.edit().map.items = {{0, {1, 0, 0}}, {0.5, {0, 0, 1}}};
+  layer.pattern.edit().map.interpolation = Interpolation::Cosine;
+  layer.pattern.edit().function.kind = TextureFunction::Kind::User;
+  layer.pattern.edit().function.userFunction = 3;
+  layer.pattern.edit().function.captures = {2};
   Noise n;
   n.amplitude = 4;
   n.periodicity = 1;
   n.octaves = 7;
-  layer.noise = n;
+  layer.pattern.edit().noise = n;
   box.textures.push_back(layer);
   box.shadows = false;
 
@@ -133,7 +133,7 @@ TEST(SceneSerialize, RoundTripIsExact) {
   EXPECT_EQ(back.objects[0].scalars[0], 0.1 + 0.2);
   EXPECT_TRUE(std::signbit(back.objects[0].points[0].x));
   EXPECT_EQ(back.objects[1].children[0].textureShader, 4);
-  EXPECT_EQ(back.objects[1].children[0].textures[0].function.captures, std::vector<double>{2});
+  EXPECT_EQ(back.objects[1].children[0].textures[0].pattern->function.captures, std::vector<double>{2});
   EXPECT_FALSE(back.camera->focus.has_value());
   std::ostringstream a, b;
   dumpScene(s, a);

@@ -1,13 +1,19 @@
 // The containers that keep scene records small: InlineVector (elements in the
 // record up to N, then on the heap) and OutOfLine (a rarely used part shared
 // by copies, copied on the first change).
+#include "TestSupport.h"
 #include "runtime/math/Vec3.h"
 #include "runtime/scene/InlineVector.h"
 #include "runtime/scene/Scene.h"
+#include "runtime/scene/SceneBuilder.h"
+#include "runtime/scene/SceneSerialize.h"
 #include "runtime/scene/SharedValue.h"
 
 #include <gtest/gtest.h>
+#include <malloc.h>
 
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -16,6 +22,7 @@
 namespace {
 
 using namespace imagin;
+using imagin::test::Captured;
 
 TEST(InlineVector, HoldsUpToNInsideAndMoreOnTheHeap) {
   InlineVector<double, 2> v;
@@ -114,6 +121,84 @@ TEST(OutOfLine, DefaultIsNullAndCopiesShareUntilOneEdits) {
   b.sweep.edit().spacing = 2;   // held alone now: changed in place
   EXPECT_EQ(&b.sweep.get(), own);
   EXPECT_EQ(b.sweep->text, "xyz");
+}
+
+// What a loop's sphere costs in the scene, built as a script builds it (a
+// texture_solid of its own colour and a material that repeats): its record
+// and one solid texture layer, nothing else on the heap. 280 bytes today
+// (200 + a 64-byte layer in an 80-byte block); 648 before the records were
+// packed. The bound leaves room for the allocator, not for a new heap block.
+TEST(SceneRecords, ALoopsSphereCostsItsRecordAndOneSolidLayer) {
+  const int n = 20000;
+  size_t before = mallinfo2().uordblks + mallinfo2().hblkhd;
+  Scene s;
+  {
+    Captured cap;
+    SceneBuilder b{cap.sink()};
+    for (int i = 0; i < n; ++i) {
+      b.begin(NodeKind::Sphere, Field::None, 1);
+      b.vec(Field::Center, i * 0.4, std::sin(i), 0, 1);
+      b.num(Field::Radius, 0.1, 1);
+      b.begin(NodeKind::TextureSolid, Field::TextureField, 1);
+      b.color(Field::Color, 0.5 + 0.5 * std::sin(i * 0.05), 0.5, 0.6, 1);
+      b.end();
+      b.begin(NodeKind::Material, Field::MaterialField, 1);
+      b.color(Field::Diffusion, 0.75, 0.75, 0.75, 1);
+      b.color(Field::Specular, 0.25, 0.25, 0.25, 1);
+      b.color(Field::Reflection, 0, 0, 0, 1);
+      b.color(Field::Transparency, 0, 0, 0, 1);
+      b.end();
+      b.end();
+    }
+    s = b.finish();
+    ASSERT_TRUE(cap.errors.empty()) << cap.firstError();
+  }
+  size_t after = mallinfo2().uordblks + mallinfo2().hblkhd;
+  ASSERT_EQ(s.objects.size(), size_t(n));
+  for (const Object &o : s.objects) {
+    ASSERT_EQ(o.textures.size(), 1u);
+    EXPECT_TRUE(o.textures[0].pattern.empty());
+    EXPECT_TRUE(o.sweep.empty());
+    EXPECT_EQ(o.points.data(), static_cast<const void *>(&o.points));
+  }
+  // The objects' vector grows by doubling: its unused tail is not a sphere's.
+  double slack = double(s.objects.capacity() - s.objects.size()) * sizeof(Object);
+  double perSphere = (double(after - before) - slack) / n;
+  std::printf("[records] %d spheres: %.1f bytes a sphere (record %zu, layer %zu)\n", n, perSphere, sizeof(Object),
+              sizeof(TextureLayer));
+  EXPECT_LE(perSphere, 300.0);
+}
+
+// A solid layer read back from the binary form has no pattern; a checker's
+// comes back whole.
+TEST(SceneRecords, SerializedLayersKeepTheirPatternsOnlyWhereTheyHaveOne) {
+  Scene s;
+  Object o;
+  o.kind = Object::Kind::Sphere;
+  o.points = {{0, 0, 0}};
+  o.scalars = {1};
+  TextureLayer solid{};
+  solid.kind = TextureLayer::Kind::Solid;
+  solid.color1 = {1, 0, 0};
+  TextureLayer checker{};
+  checker.kind = TextureLayer::Kind::Checker;
+  checker.color1 = {1, 1, 1};
+  checker.pattern.edit().color2 = {0, 0, 1};
+  checker.pattern.edit().width = 0.25;
+  o.textures = {solid, checker};
+  s.objects.push_back(o);
+  Scene back;
+  std::string error;
+  ASSERT_TRUE(deserializeScene(serializeScene(s), back, error)) << error;
+  const Object &r = back.objects.at(0);
+  ASSERT_EQ(r.textures.size(), 2u);
+  EXPECT_TRUE(r.textures[0].pattern.empty());
+  EXPECT_EQ(r.textures[0].color1, Color(1, 0, 0));
+  ASSERT_FALSE(r.textures[1].pattern.empty());
+  EXPECT_EQ(r.textures[1].pattern->color2, Color(0, 0, 1));
+  EXPECT_EQ(r.textures[1].pattern->width, 0.25);
+  EXPECT_TRUE(r.sweep.empty());
+  EXPECT_EQ(serializeScene(back), serializeScene(s));
 }
 
 } // namespace

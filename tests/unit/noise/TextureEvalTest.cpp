@@ -172,28 +172,28 @@ ColorMap woodMap() {
 TEST(ColorMapLayer, WoodIsTheMapOfDistancePlusNoiseInTextureSpace) {
   TextureLayer layer{};
   layer.kind = TextureLayer::Kind::ColorMap;
-  layer.map = woodMap();
-  layer.function.kind = TextureFunction::Kind::DistanceZAxis;
+  layer.pattern.edit().map = woodMap();
+  layer.pattern.edit().function.kind = TextureFunction::Kind::DistanceZAxis;
   Noise n;
   n.amplitude = 4;
   n.periodicity = 1;
   n.octaves = 7;
   n.interpolation = Interpolation::Cosine;
-  layer.noise = n;
+  layer.pattern.edit().noise = n;
   layer.transform = scaling(2, 1, 1);
   Vec3 p{0.6, -0.3, 0.5};
   Color c = colorMapLayerColor(layer, hitAt(p, {0, 0, 1}), nullptr);
   Vec3 q{0.3, -0.3, 0.5};   // backward of the scale
   ImgNoiseParams np = toNoiseParams(n);
   double v = std::sqrt(q.x * q.x + q.y * q.y) + img_noise(q.x, q.y, q.z, &np);
-  EXPECT_EQ(c, evalColorMap(layer.map, v));
+  EXPECT_EQ(c, evalColorMap(layer.pattern->map, v));
 }
 
 TEST(ColorMapLayer, SurfaceKindUsesTheSurfaceCoordinates) {
   TextureLayer layer{};
   layer.kind = TextureLayer::Kind::SurfaceColorMap;
-  layer.map.items = {{0, Color(0, 0, 0)}, {1, Color(1, 1, 1)}};
-  layer.function.kind = TextureFunction::Kind::DistanceOrigin;
+  layer.pattern.edit().map.items = {{0, Color(0, 0, 0)}, {1, Color(1, 1, 1)}};
+  layer.pattern.edit().function.kind = TextureFunction::Kind::DistanceOrigin;
   // The object point is irrelevant; (u, v) = (0.3, 0.4) is at distance 0.5.
   Color c = colorMapLayerColor(layer, hitAt({5, 6, 7}, {0, 0, 1}, 0.3, 0.4), nullptr);
   EXPECT_NEAR(c.x, 0.5, 1e-15);

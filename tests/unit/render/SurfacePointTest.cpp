@@ -114,8 +114,8 @@ TEST(SurfacePoint, CheckerOnCellBoundaryFacesHasNoSpeckles) {
   TextureLayer checker;
   checker.kind = TextureLayer::Kind::Checker;
   checker.color1 = {1, 1, 1};
-  checker.color2 = {0.1, 0.1, 0.1};
-  checker.width = 1;
+  checker.pattern.edit().color2 = {0.1, 0.1, 0.1};
+  checker.pattern.edit().width = 1;
   Object floor = plane({0, 0, 0}, {0, 0, 1});
   Object block = box({-1, -1, 0}, 2, 2, 1);
   floor.textures = block.textures = {checker};

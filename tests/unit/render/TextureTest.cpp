@@ -27,8 +27,8 @@ TextureLayer checker(TextureLayer::Kind kind, double w) {
   TextureLayer t;
   t.kind = kind;
   t.color1 = {1, 1, 1};
-  t.color2 = {0, 0, 1};
-  t.width = w;
+  t.pattern.edit().color2 = {0, 0, 1};
+  t.pattern.edit().width = w;
   return t;
 }
 
@@ -85,8 +85,8 @@ TEST(Texture, OperatorsAndApplication) {
 TEST(Texture, ColorMapLayerWithPredefinedFunction) {
   TextureLayer t;
   t.kind = TextureLayer::Kind::ColorMap;
-  t.map.items = {{0, {0, 0, 0}}, {1, {1, 1, 1}}};
-  t.function.kind = TextureFunction::Kind::DistanceZAxis;
+  t.pattern.edit().map.items = {{0, {0, 0, 0}}, {1, {1, 1, 1}}};
+  t.pattern.edit().function.kind = TextureFunction::Kind::DistanceZAxis;
   Color c = evaluateGenericTexture({t}, hitAt({0.3, 0.4, 7}, 0, 0), nullptr);
   EXPECT_NEAR(c.x, 0.5, 1e-15);
 }

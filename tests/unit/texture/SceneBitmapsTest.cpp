@@ -28,7 +28,7 @@ ErrorSink collecting(std::vector<Reported> &out) {
 TextureLayer textureBitmap(const std::string &file, uint32_t loc) {
   TextureLayer l{};
   l.kind = TextureLayer::Kind::Bitmap;
-  l.file = file;
+  l.pattern.edit().file = file;
   l.loc.locId = loc;
   return l;
 }
@@ -58,14 +58,14 @@ TEST(SceneBitmaps, EveryLayerGetsTheSharedPicture) {
   std::vector<Reported> errors;
   EXPECT_TRUE(loadSceneBitmaps(scene, collecting(errors)));
   EXPECT_TRUE(errors.empty());
-  const BitmapImage *img = scene.objects[0].textures[0].bitmap.get();
+  const BitmapImage *img = scene.objects[0].textures[0].pattern->bitmap.get();
   ASSERT_NE(img, nullptr);
   EXPECT_EQ(img->width, 2);
   EXPECT_EQ(scene.objects[0].bumps[0].bitmap.get(), img);   // decoded once, shared
-  EXPECT_EQ(scene.objects[1].children[0].textures[1].bitmap.get(), img);
+  EXPECT_EQ(scene.objects[1].children[0].textures[1].pattern->bitmap.get(), img);
   // Copies of the scene share it too, and layerBitmap prefers it.
   Scene copy = scene;
-  EXPECT_EQ(layerBitmap(copy.objects[0].textures[0].bitmap, "ignored"), img);
+  EXPECT_EQ(layerBitmap(copy.objects[0].textures[0].pattern->bitmap, "ignored"), img);
 }
 
 TEST(SceneBitmaps, BadFilesAreReportedOnceWithTheLayerLocationAndTheFile) {
@@ -89,7 +89,7 @@ TEST(SceneBitmaps, BadFilesAreReportedOnceWithTheLayerLocationAndTheFile) {
   EXPECT_EQ(errors[1].loc, 14u);
   EXPECT_NE(errors[1].message.find(truncated), std::string::npos);
   EXPECT_NE(errors[1].message.find("truncated"), std::string::npos);
-  EXPECT_EQ(scene.objects[0].textures[0].bitmap, nullptr);
+  EXPECT_EQ(scene.objects[0].textures[0].pattern->bitmap, nullptr);
 }
 
 TEST(SceneBitmaps, RenderTimeFallbackDecodesOncePerProcess) {

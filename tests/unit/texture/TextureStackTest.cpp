@@ -103,10 +103,10 @@ std::shared_ptr<BitmapImage> picture() {
 TextureLayer bitmapLayer(std::shared_ptr<BitmapImage> img, double resolution, bool mosaic) {
   TextureLayer l{};
   l.kind = TextureLayer::Kind::Bitmap;
-  l.file = "in-memory";
-  l.bitmap = std::move(img);
-  l.resolution = resolution;
-  l.mosaic = mosaic;
+  l.pattern.edit().file = "in-memory";
+  l.pattern->bitmap = std::move(img);
+  l.pattern.edit().resolution = resolution;
+  l.pattern.edit().mosaic = mosaic;
   return l;
 }
 
@@ -142,7 +142,7 @@ TEST(TextureStack, BitmapLayerWithoutUsableFileIsAbsent) {
   TextureLayer l{};
   l.kind = TextureLayer::Kind::Bitmap;   // no picture attached, no file
   expectColor(evaluateGenericTexture({solid(A), l}, hitAt(0, 0), nullptr), A);
-  l.file = "/nonexistent/texture_tests/missing.png";
+  l.pattern.edit().file = "/nonexistent/texture_tests/missing.png";
   expectColor(evaluateGenericTexture({solid(A), l}, hitAt(0, 0), nullptr), A);
 }
 
@@ -153,12 +153,12 @@ TEST(TextureStack, SurfaceCheckerOnQuarterPerimeter) {
   TextureLayer l{};
   l.kind = TextureLayer::Kind::SurfaceChecker;
   l.color1 = {1, 1, 1};
-  l.color2 = {0, 0, 1};
-  l.width = w;
+  l.pattern.edit().color2 = {0, 0, 1};
+  l.pattern.edit().width = w;
   for (int col = 0; col < 4; ++col)
     for (int row = 0; row < 2; ++row) {
       Color c = evaluateGenericTexture({l}, hitAt((col + 0.5) * w, (row + 0.5) * w), nullptr);
-      expectColor(c, (col + row) % 2 == 0 ? l.color1 : l.color2);
+      expectColor(c, (col + row) % 2 == 0 ? l.color1 : l.pattern->color2);
     }
 }
 
