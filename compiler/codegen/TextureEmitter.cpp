@@ -6,10 +6,11 @@
 
 #include <llvm/IR/Function.h>
 #include <llvm/IR/Intrinsics.h>
+#include <span>
 
 namespace imagin::codegen {
 
-bool textureStackIsCompilable(const std::vector<TextureLayer> &layers) {
+bool textureStackIsCompilable(std::span<const TextureLayer> layers) {
   if (layers.size() > kMaxCompiledLayers) return false;
   for (const TextureLayer &l : layers) {
     if (l.kind == TextureLayer::Kind::ColorMap || l.kind == TextureLayer::Kind::SurfaceColorMap) {
@@ -26,7 +27,7 @@ namespace {
 class TextureBuilder {
 public:
   TextureBuilder(ShaderCode &code, const UserResolver &users) : c_(code), users_(users) {}
-  bool run(const std::vector<TextureLayer> &layers, llvm::Value *rgbOut);
+  bool run(std::span<const TextureLayer> layers, llvm::Value *rgbOut);
 
 private:
   struct LayerColor {
@@ -144,7 +145,7 @@ void TextureBuilder::addToStack(TextureLayer::Op op, const LayerColor &l) {
   }
 }
 
-bool TextureBuilder::run(const std::vector<TextureLayer> &layers, llvm::Value *rgbOut) {
+bool TextureBuilder::run(std::span<const TextureLayer> layers, llvm::Value *rgbOut) {
   llvm::IRBuilder<> &b = c_.b;
   color_ = c_.entryAlloca(llvm::ArrayType::get(c_.f64(), 3));
   any_ = c_.entryAlloca(b.getInt1Ty());
@@ -175,7 +176,7 @@ bool TextureBuilder::run(const std::vector<TextureLayer> &layers, llvm::Value *r
 
 } // namespace
 
-llvm::Function *emitTextureStack(ModuleState &state, const std::vector<TextureLayer> &layers,
+llvm::Function *emitTextureStack(ModuleState &state, std::span<const TextureLayer> layers,
                                  const std::string &name, const UserResolver &users) {
   llvm::LLVMContext &ctx = state.context();
   llvm::Type *ptr = llvm::PointerType::get(ctx, 0);

@@ -10,6 +10,7 @@
 
 #include "compiler/codegen/ShaderCode.h"
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -17,11 +18,11 @@ namespace imagin::codegen {
 
 // True when every layer of the stack can be generated (a map with a NaN
 // position cannot: it stays on the generic path).
-bool textureStackIsCompilable(const std::vector<TextureLayer> &layers);
+bool textureStackIsCompilable(std::span<const TextureLayer> layers);
 
 // Emits `void NAME(const ImgHit *hit, double rgb[3])`; null when a user
 // function it needs has no native code.
-llvm::Function *emitTextureStack(ModuleState &state, const std::vector<TextureLayer> &layers,
+llvm::Function *emitTextureStack(ModuleState &state, std::span<const TextureLayer> layers,
                                  const std::string &name, const UserResolver &users);
 
 } // namespace imagin::codegen

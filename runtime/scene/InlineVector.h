@@ -1,29 +1,34 @@
-// A vector of plain values for scene records: up to N elements live inside
-// the record, more on the heap, with 8 bytes of bookkeeping.
+// A vector for scene records: up to N elements live inside the record, more
+// on the heap, with 8 bytes of bookkeeping.
 //
-// Why: an object's points and scalars were std::vectors, 24 bytes of header
-// each plus a heap block of at least 32 bytes for a sphere's one centre and
-// one radius. At 10^6 spheres those blocks and headers were 112 MB of a 0.66
-// GB scene. Here a sphere's centre and radius sit in the record.
+// Why: an object's points, scalars and texture layers were std::vectors, 24
+// bytes of header each plus a heap block of at least 32 bytes for a sphere's
+// one centre, one radius and one layer. At 10^6 spheres those blocks and
+// headers were a third of a 0.66 GB scene. Here a sphere's centre, radius and
+// solid colour sit in its record.
 //
-// Unlike SmallVector (runtime/shapes), which is per-ray scratch, this one is
-// packed (the inline elements share their bytes with the heap pointer) and
-// compares by value.
+// Unlike SmallVector (runtime/shapes), which is per-ray scratch of plain
+// data, this one is packed (the inline elements share their bytes with the
+// heap pointer), holds any type that moves without throwing, and compares by
+// value. Readers that take any contiguous run of elements take a std::span.
 #pragma once
 
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <initializer_list>
+#include <memory>
+#include <new>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 namespace imagin {
 
 template <class T, uint32_t N> class InlineVector {
-  static_assert(std::is_trivially_copyable_v<T>, "InlineVector holds plain values only");
   static_assert(N >= 1, "at least one element inline");
+  static_assert(std::is_nothrow_move_constructible_v<T>, "elements move without throwing");
+  static_assert(alignof(T) <= alignof(std::max_align_t), "the heap blocks come from operator new");
 
 public:
   using value_type = T;
@@ -52,26 +57,19 @@ public:
     return *this;
   }
 
+  // The elements become copies of [first, last), which may lie in this vector.
   void assign(const T *first, const T *last) {
-    size_t n = size_t(last - first);
-    // `first` may point into this vector: copy before any heap block goes.
-    if (n > capacity_) {
-      T *grown = new T[n];
-      std::copy(first, last, grown);
-      release();
-      s_.heap_ = grown;
-      capacity_ = uint32_t(n);
-    } else {
-      std::copy(first, last, data());
-    }
-    size_ = uint32_t(n);
+    InlineVector fresh;
+    fresh.reserve(size_t(last - first));
+    for (const T *p = first; p != last; ++p) fresh.emplace_back(*p);
+    *this = std::move(fresh);
   }
 
   size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
   size_t capacity() const { return capacity_; }
-  T *data() { return onHeap() ? s_.heap_ : s_.inline_; }
-  const T *data() const { return onHeap() ? s_.heap_ : s_.inline_; }
+  T *data() { return onHeap() ? s_.heap : reinterpret_cast<T *>(s_.inline_); }
+  const T *data() const { return onHeap() ? s_.heap : reinterpret_cast<const T *>(s_.inline_); }
   T &operator[](size_t i) { return data()[i]; }
   const T &operator[](size_t i) const { return data()[i]; }
   const T &at(size_t i) const {
@@ -91,28 +89,31 @@ public:
   T &back() { return data()[size_ - 1]; }
   const T &back() const { return data()[size_ - 1]; }
 
-  void clear() { size_ = 0; }
-  void push_back(const T &v) {
-    if (size_ == capacity_) {
-      T copy = v;   // v may be an element of this vector
-      reserve(size_t(capacity_) * 2);
-      data()[size_++] = copy;
-      return;
-    }
-    data()[size_++] = v;
+  void clear() {
+    std::destroy(begin(), end());
+    size_ = 0;
   }
+  template <class... A> T &emplace_back(A &&...args) {
+    if (size_ == capacity_) {
+      T made(std::forward<A>(args)...);   // the arguments may refer to an element
+      grow(size_t(capacity_) * 2);
+      return *::new (static_cast<void *>(data() + size_++)) T(std::move(made));
+    }
+    return *::new (static_cast<void *>(data() + size_++)) T(std::forward<A>(args)...);
+  }
+  void push_back(const T &v) { emplace_back(v); }
+  void push_back(T &&v) { emplace_back(std::move(v)); }
   void reserve(size_t n) {
-    if (n <= capacity_) return;
-    T *grown = new T[n];
-    std::copy(begin(), end(), grown);
-    release();
-    s_.heap_ = grown;
-    capacity_ = uint32_t(n);
+    if (n > capacity_) grow(n);
   }
   void resize(size_t n, const T &fill = T{}) {
+    if (n < size_) {
+      std::destroy(begin() + n, end());
+      size_ = uint32_t(n);
+      return;
+    }
     reserve(n);
-    for (size_t i = size_; i < n; ++i) data()[i] = fill;
-    size_ = uint32_t(n);
+    while (size_ < n) emplace_back(fill);
   }
 
   friend bool operator==(const InlineVector &a, const InlineVector &b) {
@@ -122,30 +123,40 @@ public:
 
 private:
   bool onHeap() const { return capacity_ > N; }
+  // Moves the elements to a heap block of n (> capacity_).
+  void grow(size_t n) {
+    T *block = static_cast<T *>(::operator new(n * sizeof(T)));
+    std::uninitialized_move(begin(), end(), block);
+    std::destroy(begin(), end());
+    if (onHeap()) ::operator delete(s_.heap);
+    s_.heap = block;
+    capacity_ = uint32_t(n);
+  }
   void release() {
-    if (onHeap()) delete[] s_.heap_;
+    clear();
+    if (onHeap()) ::operator delete(s_.heap);
     capacity_ = N;
   }
-  // Moves o's elements here (this holds nothing) and leaves o empty.
+  // Moves o's elements here (this holds none, inline) and leaves o empty.
   void take(InlineVector &o) {
     if (o.onHeap()) {
-      s_.heap_ = o.s_.heap_;
+      s_.heap = o.s_.heap;
       capacity_ = o.capacity_;
       o.capacity_ = N;
     } else {
-      std::memcpy(static_cast<void *>(s_.inline_), o.s_.inline_, sizeof(T) * o.size_);
+      std::uninitialized_move(o.begin(), o.end(), reinterpret_cast<T *>(s_.inline_));
+      std::destroy(o.begin(), o.end());
       capacity_ = N;
     }
     size_ = o.size_;
     o.size_ = 0;
   }
 
-  // A named union: T's own constructor (Vec3 zeroes itself) would otherwise
-  // delete the default one. Elements past size_ are never read.
+  // The inline elements are raw bytes, constructed one by one; while the
+  // elements are on the heap the same bytes hold the block's address.
   union Storage {
-    Storage() {}
-    T inline_[N];
-    T *heap_;
+    alignas(T) unsigned char inline_[N * sizeof(T)];
+    T *heap;
   } s_;
   uint32_t size_ = 0, capacity_ = N;
 };

@@ -140,7 +140,7 @@ struct TexturePattern {
   mutable std::shared_ptr<const BitmapImage> bitmap;
 };
 
-// 64 bytes: the layers of a loop's 10^6 spheres, each its own solid colour,
+// 48 bytes: the layers of a loop's 10^6 spheres, each its own solid colour,
 // were 240 bytes each before the pattern went out of line.
 struct TextureLayer {
   enum class Kind : uint8_t { Solid, Checker, SurfaceChecker, ColorMap, SurfaceColorMap, Bitmap } kind;
@@ -151,6 +151,10 @@ struct TextureLayer {
   SharedValue<Transform> transform;      // textureFromObject is transform->backward
   OutOfLine<TexturePattern> pattern;     // empty for a solid layer
 };
+
+// An object's layers, the first in its record (InlineVector.h): most objects
+// of a large scene have one.
+using TextureLayers = InlineVector<TextureLayer, 1>;
 
 struct BumpsLayer {
   enum class Kind : uint8_t { HeightMap, SurfaceHeightMap, Bitmap } kind;
@@ -227,7 +231,7 @@ struct Object {
   // identity and share one material.
   SharedValue<Transform> worldFromObject;   // composed with every enclosing transform
   SharedValue<Material> material;
-  std::vector<TextureLayer> textures;    // empty: white
+  TextureLayers textures;                // empty: white
   std::vector<BumpsLayer> bumps;
   // Compiled shading (ShaderABI.h), assigned by the code generator; -1: the
   // runtime's generic evaluation of `textures` / `bumps`.

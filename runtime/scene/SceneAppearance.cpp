@@ -162,7 +162,7 @@ std::optional<std::string> SceneConverter::resolveFile(std::string_view name, st
 
 // ---------------------------------------------------------------- textures
 
-void SceneConverter::textureLayers(const Node &n, std::vector<TextureLayer> &out) {
+void SceneConverter::textureLayers(const Node &n, TextureLayers &out) {
   if (layersReported_) return;   // past the limit: the scene has failed, stop early
   size_t first = out.size();
   if (n.kind == NodeKind::TextureComposite) {

@@ -78,7 +78,7 @@ private:
   struct Inherited {
     Transform world;                                    // the parent's worldFromObject
     const SharedValue<Material> *material = nullptr;    // null: none set above
-    const std::vector<TextureLayer> *textures = nullptr;   // in the parent's object space
+    const TextureLayers *textures = nullptr;   // in the parent's object space
     const std::vector<BumpsLayer> *bumps = nullptr;
     std::optional<LocalBase> localBase;
     std::optional<bool> shadows, sturm;
@@ -95,7 +95,7 @@ private:
 
   // Materials, textures, bumps, maps, noise (SceneAppearance.cpp)
   Material material(const scenetree::Node &n);
-  void textureLayers(const scenetree::Node &n, std::vector<TextureLayer> &out);
+  void textureLayers(const scenetree::Node &n, TextureLayers &out);
   void bumpsLayers(const scenetree::Node &n, std::vector<BumpsLayer> &out);
   ColorMap colorMap(const scenetree::Node &n);
   HeightMap heightMap(const scenetree::Node &n);

@@ -147,7 +147,7 @@ void SceneConverter::modifiers(const Node &n, Built &b, bool isInstance) {
   }
   std::vector<const Node *> tex = n.childrenOf(Field::TextureField);
   if (!tex.empty()) {
-    std::vector<TextureLayer> layers;
+    TextureLayers layers;
     for (const Node *c : tex) textureLayers(*c, layers);
     o.textures = std::move(layers);
     b.flags.hasTextures = true;

@@ -11,6 +11,7 @@
 
 #include <cstring>
 #include <optional>
+#include <utility>
 
 namespace imagin {
 namespace {
@@ -215,7 +216,7 @@ template <class A, class T, uint32_t N, class F> void list(A &a, InlineVector<T,
     for (uint32_t i = 0; i < n && a.ok(); ++i) {
       T x{};
       each(x);
-      v.push_back(x);
+      v.push_back(std::move(x));
     }
   } else {
     for (T &x : v) each(x);

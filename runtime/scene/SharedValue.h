@@ -6,7 +6,7 @@
 // a texture layer's transform, were inline in every record. In a scene built
 // by a loop most of them are the identity or the default material. 10^5
 // spheres held 154 MB of records, and the kernel's zeroing of those pages was
-// half of the command's start. Out of line, the default costs 16 bytes, and
+// half of the command's start. Out of line, the default costs 8 bytes (a null CountedPtr), and
 // the converter (SceneConvert.h) stores one copy of a value repeated object
 // after object.
 //
@@ -20,11 +20,63 @@
 // first if another record shares it). Records are built on one thread.
 #pragma once
 
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
 #include <cstring>
-#include <memory>
 #include <type_traits>
+#include <utility>
 
 namespace imagin {
+
+// The pointer the out-of-line values are held by: a count and the value in
+// one block, 8 bytes a holder. (std::shared_ptr is 16: five of them were 80
+// bytes of a sphere's 280 in a loop's scene.) The count is atomic, since
+// frames of an animation copy records on several threads.
+template <class T> class CountedPtr {
+  struct Block {
+    template <class... A> explicit Block(A &&...args) : value(std::forward<A>(args)...) {}
+    std::atomic<uint32_t> count{1};
+    T value;
+  };
+
+public:
+  CountedPtr() = default;
+  CountedPtr(std::nullptr_t) {}
+  template <class... A> static CountedPtr make(A &&...args) {
+    CountedPtr p;
+    p.block_ = new Block(std::forward<A>(args)...);
+    return p;
+  }
+  CountedPtr(const CountedPtr &o) : block_(o.block_) {
+    if (block_) block_->count.fetch_add(1, std::memory_order_relaxed);
+  }
+  CountedPtr(CountedPtr &&o) noexcept : block_(std::exchange(o.block_, nullptr)) {}
+  CountedPtr &operator=(CountedPtr o) noexcept {
+    std::swap(block_, o.block_);
+    return *this;
+  }
+  ~CountedPtr() { reset(); }
+
+  void reset() {
+    if (block_ && block_->count.fetch_sub(1, std::memory_order_acq_rel) == 1) delete block_;
+    block_ = nullptr;
+  }
+  T *get() const { return block_ ? &block_->value : nullptr; }
+  T &operator*() const { return block_->value; }
+  T *operator->() const { return &block_->value; }
+  explicit operator bool() const { return block_ != nullptr; }
+  // How many holders share the value (0: none is held).
+  uint32_t use_count() const { return block_ ? block_->count.load(std::memory_order_acquire) : 0; }
+
+  friend bool operator==(const CountedPtr &a, const CountedPtr &b) { return a.block_ == b.block_; }
+  friend bool operator!=(const CountedPtr &a, const CountedPtr &b) { return a.block_ != b.block_; }
+  friend bool operator==(const CountedPtr &a, std::nullptr_t) { return a.block_ == nullptr; }
+  friend bool operator!=(const CountedPtr &a, std::nullptr_t) { return a.block_ != nullptr; }
+
+private:
+  Block *block_ = nullptr;
+};
 
 template <class T> class SharedValue {
   static_assert(std::is_trivially_copyable_v<T>, "compared and stored by its bytes");
@@ -33,13 +85,13 @@ public:
   SharedValue() = default;
   SharedValue(const T &value) { *this = value; }
   // Shares `value` with whoever else holds it (null: the default).
-  explicit SharedValue(std::shared_ptr<T> value) : stored_(std::move(value)) {
+  explicit SharedValue(CountedPtr<T> value) : stored_(std::move(value)) {
     if (stored_ && isDefaultValue(*stored_)) stored_.reset();
   }
 
   SharedValue &operator=(const T &value) {
     if (isDefaultValue(value)) stored_.reset();
-    else stored_ = std::make_shared<T>(value);
+    else stored_ = CountedPtr<T>::make(value);
     return *this;
   }
 
@@ -50,15 +102,15 @@ public:
 
   // A value this record alone holds, to change in place.
   T &edit() {
-    if (!stored_) stored_ = std::make_shared<T>(defaultValue());
-    else if (stored_.use_count() > 1) stored_ = std::make_shared<T>(*stored_);
+    if (!stored_) stored_ = CountedPtr<T>::make(defaultValue());
+    else if (stored_.use_count() > 1) stored_ = CountedPtr<T>::make(*stored_);
     return *stored_;
   }
 
   // True when nothing is stored: the value is T's default (bitwise).
   bool holdsDefault() const { return !stored_ || isDefaultValue(*stored_); }
   // The stored value, to share with another record (null: the default).
-  const std::shared_ptr<T> &shared() const { return stored_; }
+  const CountedPtr<T> &shared() const { return stored_; }
 
   static const T &defaultValue() {
     static const T value{};
@@ -67,7 +119,7 @@ public:
   static bool isDefaultValue(const T &value) { return std::memcmp(&value, &defaultValue(), sizeof(T)) == 0; }
 
 private:
-  std::shared_ptr<T> stored_;
+  CountedPtr<T> stored_;
 };
 
 // Stores a value repeated record after record once: a new value is compared,
@@ -77,9 +129,9 @@ template <class T> class SharedValueInterner {
 public:
   SharedValue<T> operator()(const T &value) {
     if (SharedValue<T>::isDefaultValue(value)) return {};
-    for (const std::shared_ptr<T> &p : recent_)
+    for (const CountedPtr<T> &p : recent_)
       if (p && std::memcmp(p.get(), &value, sizeof(T)) == 0) return SharedValue<T>(p);
-    std::shared_ptr<T> p = std::make_shared<T>(value);
+    CountedPtr<T> p = CountedPtr<T>::make(value);
     recent_[next_] = p;
     next_ = (next_ + 1) % kRecent;
     return SharedValue<T>(std::move(p));
@@ -87,7 +139,7 @@ public:
 
 private:
   static constexpr int kRecent = 8;
-  std::shared_ptr<T> recent_[kRecent];
+  CountedPtr<T> recent_[kRecent];
   int next_ = 0;
 };
 
@@ -104,12 +156,12 @@ public:
   const T &operator*() const { return get(); }
 
   T &edit() {
-    if (!stored_) stored_ = std::make_shared<T>();
-    else if (stored_.use_count() > 1) stored_ = std::make_shared<T>(*stored_);
+    if (!stored_) stored_ = CountedPtr<T>::make();
+    else if (stored_.use_count() > 1) stored_ = CountedPtr<T>::make(*stored_);
     return *stored_;
   }
   OutOfLine &operator=(T value) {
-    stored_ = std::make_shared<T>(std::move(value));
+    stored_ = CountedPtr<T>::make(std::move(value));
     return *this;
   }
 
@@ -122,7 +174,7 @@ public:
   }
 
 private:
-  std::shared_ptr<T> stored_;
+  CountedPtr<T> stored_;
 };
 
 } // namespace imagin

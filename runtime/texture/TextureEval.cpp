@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace imagin {
 
@@ -103,13 +104,13 @@ LayerColor textureLayerColor(const TextureLayer &layer, const ImgHit &hit, const
   return {};
 }
 
-Color combineTextureLayers(const std::vector<TextureLayer> &layers, const std::vector<LayerColor> &colors) {
+Color combineTextureLayers(std::span<const TextureLayer> layers, const std::vector<LayerColor> &colors) {
   TextureStack stack;
   for (size_t k = 0; k < layers.size() && k < colors.size(); ++k) stack.add(layers[k].op, colors[k]);
   return stack.result();
 }
 
-Color evaluateGenericTexture(const std::vector<TextureLayer> &layers, const ImgHit &hit,
+Color evaluateGenericTexture(std::span<const TextureLayer> layers, const ImgHit &hit,
                              const ShaderTable *shaders) {
   TextureStack stack;
   for (const TextureLayer &layer : layers) stack.add(layer.op, textureLayerColor(layer, hit, shaders));

@@ -12,6 +12,7 @@
 #include "runtime/abi/ShaderABI.h"
 #include "runtime/scene/Scene.h"
 
+#include <span>
 #include <vector>
 
 namespace imagin {
@@ -33,10 +34,10 @@ LayerColor textureLayerColor(const TextureLayer &layer, const ImgHit &hit, const
 // nothing (black); a layer that covers only part of the hit mixes its result
 // with what was there (white where nothing was yet); white when no layer
 // covers the hit at all.
-Color combineTextureLayers(const std::vector<TextureLayer> &layers, const std::vector<LayerColor> &colors);
+Color combineTextureLayers(std::span<const TextureLayer> layers, const std::vector<LayerColor> &colors);
 
 // The color of the stack at the hit.
-Color evaluateGenericTexture(const std::vector<TextureLayer> &layers, const ImgHit &hit,
+Color evaluateGenericTexture(std::span<const TextureLayer> layers, const ImgHit &hit,
                              const ShaderTable *shaders);
 
 // The elevation of a bumps_bitmap layer at a hit: amplitude times the gray

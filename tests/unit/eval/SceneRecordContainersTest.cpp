@@ -102,6 +102,74 @@ TEST(InlineVector, ASphereCarriesItsCentreAndRadiusInItsRecord) {
   EXPECT_EQ(static_cast<const void *>(o.scalars.data()), static_cast<const void *>(&o.scalars));
 }
 
+// Elements with lifetimes of their own (a texture layer holds counted
+// pointers): every one made is destroyed once, inline or on the heap.
+struct Tracked {
+  static int live;
+  std::string name;
+  explicit Tracked(std::string n = "") : name(std::move(n)) { ++live; }
+  Tracked(const Tracked &o) : name(o.name) { ++live; }
+  Tracked(Tracked &&o) noexcept : name(std::move(o.name)) { ++live; }
+  Tracked &operator=(const Tracked &) = default;
+  Tracked &operator=(Tracked &&) noexcept = default;
+  ~Tracked() { --live; }
+  bool operator==(const Tracked &o) const { return name == o.name; }
+};
+int Tracked::live = 0;
+
+TEST(InlineVector, ElementsWithLifetimesAreMadeAndDestroyedOnce) {
+  {
+    InlineVector<Tracked, 1> v;
+    v.emplace_back("a");
+    EXPECT_EQ(Tracked::live, 1);
+    for (int i = 0; i < 20; ++i) v.emplace_back(std::string(40, char('b' + i)));   // long: on the heap
+    EXPECT_EQ(Tracked::live, 21);
+    v.push_back(v[3]);   // a copy of its own element while it may grow
+    EXPECT_EQ(v.back().name, std::string(40, 'd'));
+    InlineVector<Tracked, 1> copy = v;
+    EXPECT_EQ(copy, v);
+    EXPECT_EQ(Tracked::live, 44);
+    InlineVector<Tracked, 1> moved = std::move(copy);   // the heap block changes hands
+    EXPECT_EQ(Tracked::live, 44);
+    moved.resize(2);
+    EXPECT_EQ(Tracked::live, 24);
+    EXPECT_EQ(moved[0].name, "a");
+    InlineVector<Tracked, 1> one;
+    one.emplace_back("x");
+    InlineVector<Tracked, 1> other = std::move(one);   // inline: moved element by element
+    EXPECT_TRUE(one.empty());   // NOLINT(bugprone-use-after-move)
+    EXPECT_EQ(other[0].name, "x");
+    EXPECT_EQ(Tracked::live, 25);
+    other = v;   // inline to heap
+    EXPECT_EQ(other.size(), v.size());
+    v = {Tracked("only")};   // heap to one
+    EXPECT_EQ(v.size(), 1u);
+    EXPECT_EQ(v[0].name, "only");
+    v.clear();
+    EXPECT_TRUE(v.empty());
+  }
+  EXPECT_EQ(Tracked::live, 0);
+}
+
+TEST(CountedPtr, CountsItsHoldersAndFreesWithTheLast) {
+  EXPECT_EQ(sizeof(CountedPtr<Transform>), sizeof(void *));
+  CountedPtr<std::string> a = CountedPtr<std::string>::make("abc");
+  EXPECT_EQ(a.use_count(), 1u);
+  {
+    CountedPtr<std::string> b = a;
+    EXPECT_EQ(a.use_count(), 2u);
+    EXPECT_EQ(b, a);
+    EXPECT_EQ(*b, "abc");
+    CountedPtr<std::string> c = std::move(b);
+    EXPECT_EQ(b, nullptr);   // NOLINT(bugprone-use-after-move)
+    EXPECT_EQ(a.use_count(), 2u);
+  }
+  EXPECT_EQ(a.use_count(), 1u);
+  a.reset();
+  EXPECT_EQ(a, nullptr);
+  EXPECT_EQ(a.use_count(), 0u);
+}
+
 TEST(OutOfLine, DefaultIsNullAndCopiesShareUntilOneEdits) {
   Object a;
   EXPECT_TRUE(a.sweep.empty());
@@ -124,10 +192,10 @@ TEST(OutOfLine, DefaultIsNullAndCopiesShareUntilOneEdits) {
 }
 
 // What a loop's sphere costs in the scene, built as a script builds it (a
-// texture_solid of its own colour and a material that repeats): its record
-// and one solid texture layer, nothing else on the heap. 280 bytes today
-// (200 + a 64-byte layer in an 80-byte block); 648 before the records were
-// packed. The bound leaves room for the allocator, not for a new heap block.
+// texture_solid of its own colour and a material that repeats): its record,
+// with its centre, radius and solid layer inside, and nothing on the heap.
+// 208 bytes today; 648 before the records were packed. The bound leaves room
+// for the allocator, not for a heap block of 32 bytes or more.
 TEST(SceneRecords, ALoopsSphereCostsItsRecordAndOneSolidLayer) {
   const int n = 20000;
   size_t before = mallinfo2().uordblks + mallinfo2().hblkhd;
@@ -157,6 +225,7 @@ TEST(SceneRecords, ALoopsSphereCostsItsRecordAndOneSolidLayer) {
   ASSERT_EQ(s.objects.size(), size_t(n));
   for (const Object &o : s.objects) {
     ASSERT_EQ(o.textures.size(), 1u);
+    EXPECT_EQ(static_cast<const void *>(o.textures.data()), static_cast<const void *>(&o.textures));
     EXPECT_TRUE(o.textures[0].pattern.empty());
     EXPECT_TRUE(o.sweep.empty());
     EXPECT_EQ(o.points.data(), static_cast<const void *>(&o.points));
@@ -166,7 +235,7 @@ TEST(SceneRecords, ALoopsSphereCostsItsRecordAndOneSolidLayer) {
   double perSphere = (double(after - before) - slack) / n;
   std::printf("[records] %d spheres: %.1f bytes a sphere (record %zu, layer %zu)\n", n, perSphere, sizeof(Object),
               sizeof(TextureLayer));
-  EXPECT_LE(perSphere, 300.0);
+  EXPECT_LE(perSphere, 236.0);
 }
 
 // A solid layer read back from the binary form has no pattern; a checker's

@@ -79,7 +79,7 @@ TEST(Texture, OperatorsAndApplication) {
   capsOnly[0].side = Side::CapsOnly;
   EXPECT_EQ(evaluateGenericTexture(capsOnly, hitAt({}, 0, 0, 0), nullptr), (Color{1, 1, 1}));
   EXPECT_EQ(evaluateGenericTexture(capsOnly, hitAt({}, 0, 0, 1), nullptr), (Color{0.5, 0, 0}));
-  EXPECT_EQ(evaluateGenericTexture({}, hitAt({}, 0, 0), nullptr), (Color{1, 1, 1}));
+  EXPECT_EQ(evaluateGenericTexture(TextureLayers{}, hitAt({}, 0, 0), nullptr), (Color{1, 1, 1}));
 }
 
 TEST(Texture, ColorMapLayerWithPredefinedFunction) {
@@ -87,7 +87,7 @@ TEST(Texture, ColorMapLayerWithPredefinedFunction) {
   t.kind = TextureLayer::Kind::ColorMap;
   t.pattern.edit().map.items = {{0, {0, 0, 0}}, {1, {1, 1, 1}}};
   t.pattern.edit().function.kind = TextureFunction::Kind::DistanceZAxis;
-  Color c = evaluateGenericTexture({t}, hitAt({0.3, 0.4, 7}, 0, 0), nullptr);
+  Color c = evaluateGenericTexture(TextureLayers{t}, hitAt({0.3, 0.4, 7}, 0, 0), nullptr);
   EXPECT_NEAR(c.x, 0.5, 1e-15);
 }
 

@@ -42,25 +42,25 @@ const Color A{0.5, 0.25, 0.75}, B{0.25, 0.5, 0.125};
 TEST(TextureStack, EachOperatorOnKnownColors) {
   ImgHit h = hitAt(0, 0);
   using Op = TextureLayer::Op;
-  expectColor(evaluateGenericTexture({solid(A), solid(B, Op::Add)}, h, nullptr), {0.75, 0.75, 0.875});
-  expectColor(evaluateGenericTexture({solid(A), solid(B, Op::Sub)}, h, nullptr), {0.25, -0.25, 0.625});
-  expectColor(evaluateGenericTexture({solid(A), solid(B, Op::Mul)}, h, nullptr), {0.125, 0.125, 0.09375});
-  expectColor(evaluateGenericTexture({solid(A), solid(B, Op::Only)}, h, nullptr), B);
+  expectColor(evaluateGenericTexture(TextureLayers{solid(A), solid(B, Op::Add)}, h, nullptr), {0.75, 0.75, 0.875});
+  expectColor(evaluateGenericTexture(TextureLayers{solid(A), solid(B, Op::Sub)}, h, nullptr), {0.25, -0.25, 0.625});
+  expectColor(evaluateGenericTexture(TextureLayers{solid(A), solid(B, Op::Mul)}, h, nullptr), {0.125, 0.125, 0.09375});
+  expectColor(evaluateGenericTexture(TextureLayers{solid(A), solid(B, Op::Only)}, h, nullptr), B);
   // only: a black layer leaves the previous color.
-  expectColor(evaluateGenericTexture({solid(A), solid({0, 0, 0}, Op::Only)}, h, nullptr), A);
+  expectColor(evaluateGenericTexture(TextureLayers{solid(A), solid({0, 0, 0}, Op::Only)}, h, nullptr), A);
   // Three layers, left to right: (A + B) * B - A.
-  expectColor(evaluateGenericTexture({solid(A), solid(B, Op::Add), solid(B, Op::Mul), solid(A, Op::Sub)}, h, nullptr),
+  expectColor(evaluateGenericTexture(TextureLayers{solid(A), solid(B, Op::Add), solid(B, Op::Mul), solid(A, Op::Sub)}, h, nullptr),
               Color{0.75, 0.75, 0.875} * B - A);
 }
 
 TEST(TextureStack, FirstLayerStartsFromNothing) {
   ImgHit h = hitAt(0, 0);
   using Op = TextureLayer::Op;
-  expectColor(evaluateGenericTexture({solid(A, Op::Add)}, h, nullptr), A);
-  expectColor(evaluateGenericTexture({solid(A, Op::Mul)}, h, nullptr), A);   // nothing to multiply
-  expectColor(evaluateGenericTexture({solid(A, Op::Sub)}, h, nullptr), A * -1.0);
-  expectColor(evaluateGenericTexture({solid(A, Op::Only)}, h, nullptr), A);
-  expectColor(evaluateGenericTexture({}, h, nullptr), {1, 1, 1});   // untextured: white
+  expectColor(evaluateGenericTexture(TextureLayers{solid(A, Op::Add)}, h, nullptr), A);
+  expectColor(evaluateGenericTexture(TextureLayers{solid(A, Op::Mul)}, h, nullptr), A);   // nothing to multiply
+  expectColor(evaluateGenericTexture(TextureLayers{solid(A, Op::Sub)}, h, nullptr), A * -1.0);
+  expectColor(evaluateGenericTexture(TextureLayers{solid(A, Op::Only)}, h, nullptr), A);
+  expectColor(evaluateGenericTexture(TextureLayers{}, h, nullptr), {1, 1, 1});   // untextured: white
 }
 
 TEST(TextureStack, SideAndCapsSelectTheirPart) {
@@ -73,7 +73,7 @@ TEST(TextureStack, SideAndCapsSelectTheirPart) {
   expectColor(evaluateGenericTexture(cylinder, hitAt(0, 0, 0), nullptr), B * B);
   expectColor(evaluateGenericTexture(cylinder, hitAt(0, 0, 1), nullptr), A * B);
   // Only cap layers on a side hit: nothing applies, white.
-  expectColor(evaluateGenericTexture({solid(A, Op::Add, Side::CapsOnly)}, hitAt(0, 0, 0), nullptr), {1, 1, 1});
+  expectColor(evaluateGenericTexture(TextureLayers{solid(A, Op::Add, Side::CapsOnly)}, hitAt(0, 0, 0), nullptr), {1, 1, 1});
   EXPECT_EQ(textureLayerColor(solid(A, Op::Add, Side::CapsOnly), hitAt(0, 0, 0), nullptr).coverage, 0.0);
 }
 
@@ -83,7 +83,7 @@ TEST(TextureStack, PartialCoverageMixesWithWhatWasThere) {
   // Mul covering a quarter: A + (A*B - A) / 4.
   expectColor(combineTextureLayers(layers, {{A, 1}, {B, 0.25}}), A + (A * B - A) * 0.25);
   // A first layer covering half: half white.
-  expectColor(combineTextureLayers({solid(A)}, {{A, 0.5}}), (A + Color{1, 1, 1}) * 0.5);
+  expectColor(combineTextureLayers(TextureLayers{solid(A)}, {{A, 0.5}}), (A + Color{1, 1, 1}) * 0.5);
   // Not covered at all: as if absent.
   expectColor(combineTextureLayers(layers, {{A, 1}, {B, 0}}), A);
   expectColor(combineTextureLayers(layers, {{A, 0}, {B, 0}}), {1, 1, 1});
@@ -134,16 +134,16 @@ TEST(TextureStack, BitmapLayerTransformActsOnSurfaceCoordinates) {
   TextureLayer l = bitmapLayer(picture(), 10, false);
   // Scaled by 2 and moved by (1, 1): pixel (2, 0) (red) is centered at 1 + 2 * 0.25.
   l.transform = Transform::scale({2, 2, 2}).then(Transform::translate({1, 1, 0}));
-  expectColor(evaluateGenericTexture({l}, hitAt(1.5, 1.1), nullptr), {1, 0, 0});
-  expectColor(evaluateGenericTexture({l}, hitAt(0.9, 1.1), nullptr), {1, 1, 1});   // outside: absent
+  expectColor(evaluateGenericTexture(TextureLayers{l}, hitAt(1.5, 1.1), nullptr), {1, 0, 0});
+  expectColor(evaluateGenericTexture(TextureLayers{l}, hitAt(0.9, 1.1), nullptr), {1, 1, 1});   // outside: absent
 }
 
 TEST(TextureStack, BitmapLayerWithoutUsableFileIsAbsent) {
   TextureLayer l{};
   l.kind = TextureLayer::Kind::Bitmap;   // no picture attached, no file
-  expectColor(evaluateGenericTexture({solid(A), l}, hitAt(0, 0), nullptr), A);
+  expectColor(evaluateGenericTexture(TextureLayers{solid(A), l}, hitAt(0, 0), nullptr), A);
   l.pattern.edit().file = "/nonexistent/texture_tests/missing.png";
-  expectColor(evaluateGenericTexture({solid(A), l}, hitAt(0, 0), nullptr), A);
+  expectColor(evaluateGenericTexture(TextureLayers{solid(A), l}, hitAt(0, 0), nullptr), A);
 }
 
 TEST(TextureStack, SurfaceCheckerOnQuarterPerimeter) {
@@ -157,7 +157,7 @@ TEST(TextureStack, SurfaceCheckerOnQuarterPerimeter) {
   l.pattern.edit().width = w;
   for (int col = 0; col < 4; ++col)
     for (int row = 0; row < 2; ++row) {
-      Color c = evaluateGenericTexture({l}, hitAt((col + 0.5) * w, (row + 0.5) * w), nullptr);
+      Color c = evaluateGenericTexture(TextureLayers{l}, hitAt((col + 0.5) * w, (row + 0.5) * w), nullptr);
       expectColor(c, (col + row) % 2 == 0 ? l.color1 : l.pattern->color2);
     }
 }
