@@ -2,10 +2,10 @@
 // on the heap, with 8 bytes of bookkeeping.
 //
 // Why: an object's points, scalars and texture layers were std::vectors, 24
-// bytes of header each plus a heap block of at least 32 bytes for a sphere's
-// one centre, one radius and one layer. At 10^6 spheres those blocks and
-// headers were a third of a 0.66 GB scene. Here a sphere's centre, radius and
-// solid colour sit in its record.
+// bytes of header each plus a heap block (32 bytes at least, with malloc's
+// header) for a sphere's one centre, one radius and one layer: 152 of the 648
+// bytes a sphere of a loop cost, the layer itself aside. Here a sphere's
+// centre, radius and solid layer sit in its record.
 //
 // Unlike SmallVector (runtime/shapes), which is per-ray scratch of plain
 // data, this one is packed (the inline elements share their bytes with the
