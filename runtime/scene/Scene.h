@@ -200,8 +200,8 @@ struct Object {
     Parallelepiped, Box, Pyramid3, Pyramid4, TriangularPrism, Text,
     Composite, Merge, Intersection, Difference, Extraction, Cut,
   } kind;
-  // The one-byte fields are together here, in the record's first word (a
-  // record of 10^6 is 16 bytes smaller than with each beside its kin):
+  // The one-byte fields share the record's first word with the kind (beside
+  // the fields they go with, their padding cost 16 bytes a record):
   Closure closure = Closure::Closed;     // the ends of cylinders, cones and swept objects
   bool hasMaterial = false;              // false: the default material
   LocalBase localBase = LocalBase::Side;

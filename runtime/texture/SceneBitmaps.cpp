@@ -14,8 +14,12 @@ public:
   explicit SceneBitmapLoader(const ErrorSink &sink) : sink_(sink) {}
 
   void object(Object &o) {
+    // Attached to the pattern, which the copies of a layer share (its bitmap
+    // field is mutable for that); a layer without one names no file, and the
+    // shared default pattern must not be written.
     for (TextureLayer &l : o.textures)
-      if (l.kind == TextureLayer::Kind::Bitmap) l.pattern->bitmap = decoded(l.pattern->file, l.loc.locId);
+      if (l.kind == TextureLayer::Kind::Bitmap && !l.pattern.empty())
+        l.pattern->bitmap = decoded(l.pattern->file, l.loc.locId);
     for (BumpsLayer &l : o.bumps)
       if (l.kind == BumpsLayer::Kind::Bitmap) l.bitmap = decoded(l.file, l.loc.locId);
     for (Object &child : o.children) object(child);

@@ -210,12 +210,7 @@ TEST(SceneRecords, ALoopsSphereCostsItsRecordAndOneSolidLayer) {
       b.begin(NodeKind::TextureSolid, Field::TextureField, 1);
       b.color(Field::Color, 0.5 + 0.5 * std::sin(i * 0.05), 0.5, 0.6, 1);
       b.end();
-      b.begin(NodeKind::Material, Field::MaterialField, 1);
-      b.color(Field::Diffusion, 0.75, 0.75, 0.75, 1);
-      b.color(Field::Specular, 0.25, 0.25, 0.25, 1);
-      b.color(Field::Reflection, 0, 0, 0, 1);
-      b.color(Field::Transparency, 0, 0, 0, 1);
-      b.end();
+      imagin::test::loopMaterial(b);
       b.end();
     }
     s = b.finish();

@@ -79,12 +79,7 @@ TEST(SharedValue, ALoopOfSpheresSharesOneMaterial) {
     b.begin(NodeKind::Sphere, Field::None, 1);
     b.vec(Field::Center, i, 0, 0, 1);
     b.num(Field::Radius, 0.5, 1);
-    b.begin(NodeKind::Material, Field::MaterialField, 1);
-    b.color(Field::Diffusion, 0.75, 0.75, 0.75, 1);
-    b.color(Field::Specular, 0.25, 0.25, 0.25, 1);
-    b.color(Field::Reflection, 0, 0, 0, 1);
-    b.color(Field::Transparency, 0, 0, 0, 1);
-    b.end();
+    imagin::test::loopMaterial(b);
     b.end();
   }
   Scene s = b.finish();

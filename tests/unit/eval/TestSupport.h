@@ -3,6 +3,7 @@
 #pragma once
 
 #include "runtime/abi/ScriptContext.h"
+#include "runtime/scene/SceneBuilder.h"
 
 #include <cstdint>
 #include <sstream>
@@ -33,5 +34,16 @@ struct Captured {
   }
   std::string firstError() const { return errors.empty() ? std::string("(no error)") : errors[0].message; }
 };
+
+// The events of `material { 0.75, 0.25, 0, 0 }` inside the object being
+// built: the one material a loop of objects repeats.
+inline void loopMaterial(SceneBuilder &b) {
+  b.begin(NodeKind::Material, Field::MaterialField, 1);
+  b.color(Field::Diffusion, 0.75, 0.75, 0.75, 1);
+  b.color(Field::Specular, 0.25, 0.25, 0.25, 1);
+  b.color(Field::Reflection, 0, 0, 0, 1);
+  b.color(Field::Transparency, 0, 0, 0, 1);
+  b.end();
+}
 
 } // namespace imagin::test
