@@ -33,7 +33,7 @@ bool CompactSphereNode::finish() {
 void CompactSphereNode::spans(const Ray &ray, SpanList &out) const {
   SpanList acc, one, merged;
   set_.forCandidates(ray, -INFINITY, INFINITY, [&](uint32_t id) {
-    const Leaf *leaf = leaves_[id].get();
+    const Leaf *leaf = leaves_[id];
     IntervalList iv;
     leaf->shape->intervals(ray, iv);
     one.clear();
@@ -48,7 +48,7 @@ void CompactSphereNode::spans(const Ray &ray, SpanList &out) const {
 void CompactSphereNode::crossings(const Ray &ray, CrossingList &out) const {
   CrossingList all;
   set_.forCandidates(ray, -INFINITY, INFINITY, [&](uint32_t id) {
-    const Leaf *leaf = leaves_[id].get();
+    const Leaf *leaf = leaves_[id];
     HitList hl;
     leaf->shape->crossings(ray, hl);
     for (const Hit &h : hl) all.push_back({h.t, leaf, h, false});

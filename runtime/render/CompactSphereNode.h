@@ -20,7 +20,7 @@ namespace imagin {
 class CompactSphereNode final : public GeoNode {
 public:
   // `leaves` is the geometry's leaf list: payloads index it.
-  explicit CompactSphereNode(const std::vector<std::unique_ptr<Leaf>> &leaves) : leaves_(leaves) {}
+  explicit CompactSphereNode(const std::vector<Leaf *> &leaves) : leaves_(leaves) {}
 
   // Whether a top-level object can join the set.
   static bool eligible(const Object &o);
@@ -38,7 +38,7 @@ public:
     uint32_t id;
     double t;
     if (!set_.nearest(ray, tMin, tMax, id, t)) return false;
-    hit = {t, leaves_[id].get(), Hit{t, 0, 0}, false};
+    hit = {t, leaves_[id], Hit{t, 0, 0}, false};
     return true;
   }
   void spans(const Ray &ray, SpanList &out) const override;
@@ -48,7 +48,7 @@ public:
   bool occluded(const Ray &ray, double tMin, double tMax) const { return set_.any(ray, tMin, tMax); }
 
 private:
-  const std::vector<std::unique_ptr<Leaf>> &leaves_;
+  const std::vector<Leaf *> &leaves_;
   SphereSet set_;
 };
 

@@ -309,7 +309,7 @@ bool isCsg(Object::Kind k) {
 }
 
 // Every leaf created after index `from`.
-template <class F> void forLeavesSince(std::vector<std::unique_ptr<Leaf>> &leaves, size_t from, F f) {
+template <class F> void forLeavesSince(std::vector<Leaf *> &leaves, size_t from, F f) {
   for (size_t i = from; i < leaves.size(); ++i) f(*leaves[i]);
 }
 
@@ -381,15 +381,15 @@ GeoNode *SceneGeometry::buildNode(const Object &o, const Warn &warn) {
     report("the object's transformation is singular; the object is skipped");
     return nullptr;
   }
-  auto leaf = std::make_unique<Leaf>(o);
+  Leaf *leaf = &leafStore_.emplace_back(o);
   leaf->id = uint32_t(leaves_.size());
   Bounds3 objectBounds = shape->bounds();
   leaf->shape = std::move(shape);
-  auto node = std::make_unique<LeafNode>(leaf.get());
+  auto node = std::make_unique<LeafNode>(leaf);
   node->bounds = leaf->identity ? objectBounds : transformBounds(leaf->worldFromObject.forward, objectBounds);
   node->absorbing = maxComponent(leaf->material.transparency) > 0 && leaf->material.absorptivity > 0;
   node->opaque = leaf->castsShadows && !(maxComponent(leaf->material.transparency) > 0);
-  leaves_.push_back(std::move(leaf));
+  leaves_.push_back(leaf);
   nodes_.push_back(std::move(node));
   return nodes_.back().get();
 }
@@ -403,11 +403,11 @@ void SceneGeometry::addTopLevel(const Object &o, const Warn &warn) {
     // Into the compact set: a Leaf of its own, no tree node of its own.
     std::string why;
     if (std::unique_ptr<Shape> shape = makeShape(o, why)) {
-      auto leaf = std::make_unique<Leaf>(o);
+      Leaf *leaf = &leafStore_.emplace_back(o);
       leaf->id = uint32_t(leaves_.size());
       leaf->shape = std::move(shape);
       compactSpheres_->add(*leaf);
-      leaves_.push_back(std::move(leaf));
+      leaves_.push_back(leaf);
       return;
     }
   }
@@ -420,6 +420,7 @@ void SceneGeometry::addTopLevel(const Object &o, const Warn &warn) {
 template <class ObjectAt>
 void SceneGeometry::buildObjects(size_t count, ObjectAt objectAt, bool keepRanges, const Warn &warn, bool accelerate) {
   leaves_.clear();
+  leafStore_.clear();
   nodes_.clear();
   bounded_.clear();
   unbounded_.clear();

@@ -13,6 +13,7 @@
 #include "runtime/scene/Scene.h"
 
 #include <cstddef>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
@@ -99,19 +100,19 @@ struct FrameObjects {
 // leaves, then those of the fixed part it was built over (buildFrame).
 class LeafList {
 public:
-  using Leaves = std::vector<std::unique_ptr<Leaf>>;
+  using Leaves = std::vector<Leaf *>;
   LeafList(const Leaves &own, const Leaves *more) : own_(&own), more_(more) {}
 
   size_t size() const { return own_->size() + (more_ ? more_->size() : 0); }
   bool empty() const { return size() == 0; }
-  const std::unique_ptr<Leaf> &operator[](size_t i) const {
+  Leaf *operator[](size_t i) const {
     return i < own_->size() ? (*own_)[i] : (*more_)[i - own_->size()];
   }
 
   class iterator {
   public:
-    using value_type = std::unique_ptr<Leaf>;
-    using reference = const std::unique_ptr<Leaf> &;
+    using value_type = Leaf *;
+    using reference = Leaf *;
     using difference_type = std::ptrdiff_t;
     iterator(const LeafList *list, size_t i) : list_(list), i_(i) {}
     reference operator*() const { return (*list_)[i_]; }
@@ -170,7 +171,7 @@ public:
   // Every leaf (a frame's: its moving objects', then its fixed part's), and
   // only those this geometry built.
   LeafList leaves() const { return {leaves_, fixed_ ? &fixed_->leaves_ : nullptr}; }
-  const std::vector<std::unique_ptr<Leaf>> &ownLeaves() const { return leaves_; }
+  const std::vector<Leaf *> &ownLeaves() const { return leaves_; }
   const Bvh &bvh() const { return bvh_; }
   size_t topLevelCount() const { return bounded_.size() + unbounded_.size(); }
   // The i-th top-level node (i < topLevelCount()): the bounded ones, then the
@@ -194,7 +195,11 @@ private:
   // (--aa-depth 1, one thread: glass_mirrors, 7 nodes, -9.5%; whitted -4%).
   static constexpr size_t kDirectItems = 8;
 
-  std::vector<std::unique_ptr<Leaf>> leaves_;
+  // The leaves, in a deque that never moves them (hits, CSG nodes and the
+  // compact sphere set point at them), without a heap block each: 10^6
+  // spheres' leaves took 64 MB in blocks of their own, 48 MB here.
+  std::deque<Leaf> leafStore_;
+  std::vector<Leaf *> leaves_;   // leafStore_'s, by id
   std::vector<std::unique_ptr<GeoNode>> nodes_;
   std::vector<const GeoNode *> bounded_, unbounded_;
   Bvh bvh_;

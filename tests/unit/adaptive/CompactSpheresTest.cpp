@@ -45,7 +45,7 @@ Brute bruteForce(const SceneGeometry &g, const Ray &ray, double tMin, double tMa
     Hit h;
     if (leaf->shape->intersect(leaf->toObject(ray), tMin, b.t, h)) {
       b.t = h.t;
-      b.leaf = leaf.get();
+      b.leaf = leaf;
       b.hit = true;
     }
   }

@@ -106,7 +106,7 @@ TEST(SplitGeometry, LeafIdsAreThoseOfOneBuild) {
   EXPECT_EQ(s.fixed.ownLeaves().size() + s.moving.ownLeaves().size(), s.whole.leaves().size());
   // leaves(): every leaf a query can meet, the fixed part's included.
   EXPECT_EQ(s.moving.leaves().size(), s.whole.leaves().size());
-  EXPECT_EQ(s.moving.leaves()[s.moving.ownLeaves().size()].get(), s.fixed.ownLeaves()[0].get());
+  EXPECT_EQ(s.moving.leaves()[s.moving.ownLeaves().size()], s.fixed.ownLeaves()[0]);
   size_t n = 0;
   for (const auto &leaf : s.moving.leaves()) n += leaf != nullptr;
   EXPECT_EQ(n, s.whole.leaves().size());

@@ -34,7 +34,7 @@ const Leaf *bruteForceNearest(const SceneGeometry &g, const Ray &ray, double tMa
     Hit lh;
     if (leaf->shape->intersect(leaf->toObject(ray), 0, best, lh)) {
       best = lh.t;
-      bestLeaf = leaf.get();
+      bestLeaf = leaf;
     }
   }
   return bestLeaf;

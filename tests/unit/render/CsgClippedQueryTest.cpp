@@ -28,7 +28,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // The old recursion over the object tree, walking the leaves in build order
 // (first operand before second, children in order: SceneGeometry's order).
 struct Reference {
-  const std::vector<std::unique_ptr<Leaf>> &leaves;
+  const std::vector<Leaf *> &leaves;
   size_t next = 0;
 
   SpanList spans(const Object &o, const Ray &ray) {
