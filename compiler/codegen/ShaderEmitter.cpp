@@ -79,21 +79,22 @@ public:
     u(static_cast<uint64_t>(l.op));
     u(static_cast<uint64_t>(l.side));
     color(l.color1);
-    color(l.pattern->color2);
-    d(l.pattern->width);
-    u(l.pattern->map.items.size());
-    for (const ColorMap::Item &item : l.pattern->map.items) {
+    const TexturePattern &p = *l.pattern;
+    color(p.color2);
+    d(p.width);
+    u(p.map.items.size());
+    for (const ColorMap::Item &item : p.map.items) {
       d(item.position);
       color(item.color);
     }
-    u(static_cast<uint64_t>(l.pattern->map.interpolation));
-    function(l.pattern->function);
-    noise(l.pattern->noise);
+    u(static_cast<uint64_t>(p.map.interpolation));
+    function(p.function);
+    noise(p.noise);
     affine(l.transform->backward);
-    s(l.pattern->file);
-    d(l.pattern->resolution);
-    u(l.pattern->mosaic);
-    u(static_cast<uint64_t>(l.pattern->interpolation));
+    s(p.file);
+    d(p.resolution);
+    u(p.mosaic);
+    u(static_cast<uint64_t>(p.interpolation));
   }
   void layer(const BumpsLayer &l) {
     u(static_cast<uint64_t>(l.kind));
@@ -354,7 +355,8 @@ bool ShaderBuilder::specialize(Object &object, std::string &error) {
     // one) is changed only where the function is.
     TextureFunction function = layer.pattern->function;
     if (!specializeFunction(function, false, error)) return false;
-    if (function.userFunction != layer.pattern->function.userFunction) layer.pattern.edit().function = std::move(function);
+    if (function.userFunction != layer.pattern->function.userFunction)
+      layer.pattern.edit().function = std::move(function);
   }
   for (BumpsLayer &layer : object.bumps)
     if (!specializeFunction(layer.function, true, error)) return false;

@@ -63,25 +63,25 @@ llvm::Value *TextureBuilder::evenCell(llvm::Value *x, llvm::Value *y, llvm::Valu
 bool TextureBuilder::layerColor(const TextureLayer &layer, LayerColor &out) {
   out.coverage = nullptr;
   llvm::IRBuilder<> &b = c_.b;
+  const TexturePattern &p = *layer.pattern;
   switch (layer.kind) {
   case TextureLayer::Kind::Solid: out.color = constant(layer.color1); return true;
   case TextureLayer::Kind::Checker: {
     V3 q = c_.point(layer.transform->backward, c_.hitObject());
-    out.color = c_.select(evenCell(q.x, q.y, q.z, layer.pattern->width), constant(layer.color1), constant(layer.pattern->color2));
+    out.color = c_.select(evenCell(q.x, q.y, q.z, p.width), constant(layer.color1), constant(p.color2));
     return true;
   }
   case TextureLayer::Kind::SurfaceChecker: {
     V3 q = c_.point(layer.transform->backward, c_.hitSurface());
-    out.color = c_.select(evenCell(q.x, q.y, c_.num(0), layer.pattern->width), constant(layer.color1),
-                          constant(layer.pattern->color2));
+    out.color = c_.select(evenCell(q.x, q.y, c_.num(0), p.width), constant(layer.color1), constant(p.color2));
     return true;
   }
   case TextureLayer::Kind::ColorMap:
   case TextureLayer::Kind::SurfaceColorMap: {
     V3 q = c_.texturePoint(layer.transform, layer.kind == TextureLayer::Kind::SurfaceColorMap);
     llvm::Value *v = nullptr;
-    if (!c_.mapInput(layer.pattern->function, layer.pattern->noise, q, users_, v, nullptr)) return false;
-    out.color = c_.colorMap(layer.pattern->map, v);
+    if (!c_.mapInput(p.function, p.noise, q, users_, v, nullptr)) return false;
+    out.color = c_.colorMap(p.map, v);
     return true;
   }
   case TextureLayer::Kind::Bitmap: {
@@ -89,9 +89,9 @@ bool TextureBuilder::layerColor(const TextureLayer &layer, LayerColor &out) {
     llvm::Value *rgb = c_.entryAlloca(llvm::ArrayType::get(c_.f64(), 3));
     llvm::Type *i32 = b.getInt32Ty();
     out.coverage = c_.call(AbiFn::img_texture_bitmap,
-                           {c_.state().string(layer.pattern->file), q.x, q.y, c_.num(layer.pattern->resolution),
-                            llvm::ConstantInt::get(i32, layer.pattern->mosaic ? 1 : 0),
-                            llvm::ConstantInt::get(i32, static_cast<uint32_t>(layer.pattern->interpolation)), rgb});
+                           {c_.state().string(p.file), q.x, q.y, c_.num(p.resolution),
+                            llvm::ConstantInt::get(i32, p.mosaic ? 1 : 0),
+                            llvm::ConstantInt::get(i32, static_cast<uint32_t>(p.interpolation)), rgb});
     out.color = c_.load3(rgb);
     return true;
   }

@@ -179,8 +179,9 @@ Vec3 texturePoint(const Transform &layerTransform, bool surface, const ImgHit &h
 Color colorMapLayerColor(const TextureLayer &layer, const ImgHit &hit, const ShaderTable *shaders) {
   bool surface = layer.kind == TextureLayer::Kind::SurfaceColorMap;
   Vec3 q = texturePoint(layer.transform, surface, hit);
-  double v = mapInput(layer.pattern->function, layer.pattern->noise ? &*layer.pattern->noise : nullptr, q, shaders);
-  return evalColorMap(layer.pattern->map, v);
+  const TexturePattern &p = *layer.pattern;
+  double v = mapInput(p.function, p.noise ? &*p.noise : nullptr, q, shaders);
+  return evalColorMap(p.map, v);
 }
 
 double bumpsLayerElevation(const BumpsLayer &layer, const ImgHit &hit, const SurfaceTangents *tangents,

@@ -153,10 +153,12 @@ private:
   }
 
   // The inline elements are raw bytes, constructed one by one; while the
-  // elements are on the heap the same bytes hold the block's address.
+  // elements are on the heap the same bytes hold the block's address. (The
+  // pointer starts null so that no path reads an indeterminate value: GCC
+  // cannot see that capacity_ > N implies it was set.)
   union Storage {
     alignas(T) unsigned char inline_[N * sizeof(T)];
-    T *heap;
+    T *heap = nullptr;
   } s_;
   uint32_t size_ = 0, capacity_ = N;
 };

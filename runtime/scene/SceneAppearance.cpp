@@ -192,31 +192,36 @@ void SceneConverter::textureLayers(const Node &n, TextureLayers &out) {
       L.kind = n.kind == NodeKind::TextureChecker ? TextureLayer::Kind::Checker
                                                   : TextureLayer::Kind::SurfaceChecker;
       L.color1 = vecOr(n, Field::Color1);
-      L.pattern.edit().color2 = vecOr(n, Field::Color2);
-      L.pattern.edit().width = numOr(n, Field::Width, 1);
-      if (!(L.pattern->width > 0))
-        error(locOf(n, Field::Width), "the checker's tile width must be positive, not " + formatNumber(L.pattern->width));
+      {
+        TexturePattern &p = L.pattern.edit();
+        p.color2 = vecOr(n, Field::Color2);
+        p.width = numOr(n, Field::Width, 1);
+        if (!(p.width > 0))
+          error(locOf(n, Field::Width), "the checker's tile width must be positive, not " + formatNumber(p.width));
+      }
       break;
     case NodeKind::TextureColorMap:
     case NodeKind::TextureSurfaceColorMap: {
       L.kind = n.kind == NodeKind::TextureColorMap ? TextureLayer::Kind::ColorMap
                                                    : TextureLayer::Kind::SurfaceColorMap;
+      TexturePattern &p = L.pattern.edit();
       const Node *map = n.firstChild(Field::ColorMapField);
-      if (map) L.pattern.edit().map = colorMap(*map);
+      if (map) p.map = colorMap(*map);
       else error(n.loc, "internal error: a color map texture without its color map");
-      L.pattern.edit().function = function(n);
-      L.pattern.edit().noise = noise(n.firstChild(Field::NoiseField));
+      p.function = function(n);
+      p.noise = noise(n.firstChild(Field::NoiseField));
       break;
     }
     case NodeKind::TextureBitmap: {
       L.kind = TextureLayer::Kind::Bitmap;
       const Value *file = n.find(Field::File);
-      L.pattern.edit().file = resolveFile(file ? file->text() : std::string(), "bitmap", locOf(n, Field::File)).value_or("");
-      L.pattern.edit().resolution = numOr(n, Field::Resolution, L.pattern->resolution);
-      L.pattern.edit().mosaic = enumOr(n, Field::Mosaic, 0) != 0;
-      L.pattern.edit().interpolation = enumOr(n, Field::Interpolation, 0) == 1 ? Interpolation::Cosine : Interpolation::Linear;
-      if (!(L.pattern->resolution > 0))
-        error(locOf(n, Field::Resolution), "the bitmap resolution must be positive, not " + formatNumber(L.pattern->resolution));
+      TexturePattern &p = L.pattern.edit();
+      p.file = resolveFile(file ? file->text() : std::string(), "bitmap", locOf(n, Field::File)).value_or("");
+      p.resolution = numOr(n, Field::Resolution, p.resolution);
+      p.mosaic = enumOr(n, Field::Mosaic, 0) != 0;
+      p.interpolation = enumOr(n, Field::Interpolation, 0) == 1 ? Interpolation::Cosine : Interpolation::Linear;
+      if (!(p.resolution > 0))
+        error(locOf(n, Field::Resolution), "the bitmap resolution must be positive, not " + formatNumber(p.resolution));
       break;
     }
     default:

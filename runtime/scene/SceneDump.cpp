@@ -248,26 +248,27 @@ public:
 
   void texture(int indent, const TextureLayer &L) {
     std::string s = std::string("texture ") + opName(L.op) + " " + sideName(L.side) + " ";
+    const TexturePattern &p = *L.pattern;
     switch (L.kind) {
     case TextureLayer::Kind::Solid: s += "solid color " + col(L.color1); break;
     case TextureLayer::Kind::Checker:
     case TextureLayer::Kind::SurfaceChecker:
       s += std::string(L.kind == TextureLayer::Kind::Checker ? "checker" : "surface_checker") + " color1 " +
-           col(L.color1) + " color2 " + col(L.pattern->color2) + " width " + num(L.pattern->width);
+           col(L.color1) + " color2 " + col(p.color2) + " width " + num(p.width);
       break;
     case TextureLayer::Kind::ColorMap:
     case TextureLayer::Kind::SurfaceColorMap:
       s += std::string(L.kind == TextureLayer::Kind::ColorMap ? "colormap" : "surface_colormap") +
-           " interpolation " + interpName(L.pattern->map.interpolation) + function(L.pattern->function) + noise(L.pattern->noise);
+           " interpolation " + interpName(p.map.interpolation) + function(p.function) + noise(p.noise);
       break;
     case TextureLayer::Kind::Bitmap:
-      s += "bitmap file " + quoted(L.pattern->file) + " resolution " + num(L.pattern->resolution) + " mosaic " + onOff(L.pattern->mosaic) +
-           " interpolation " + interpName(L.pattern->interpolation);
+      s += "bitmap file " + quoted(p.file) + " resolution " + num(p.resolution) + " mosaic " + onOff(p.mosaic) +
+           " interpolation " + interpName(p.interpolation);
       break;
     }
     line(indent, s + transformSuffix(L.transform));
     if (L.kind == TextureLayer::Kind::ColorMap || L.kind == TextureLayer::Kind::SurfaceColorMap)
-      colorItems(indent + 2, L.pattern->map);
+      colorItems(indent + 2, p.map);
   }
 
   void bumps(int indent, const BumpsLayer &L) {

@@ -193,7 +193,9 @@ private:
 // times the bytes left (a scene of 10^5 objects is not moved twice while it
 // grows); a count beyond that grows item by item, so that damaged data never
 // allocates more than a few times its own size.
-template <class A, class T, class F> void list(A &a, std::vector<T> &v, F &&each) {
+// V: a std::vector or an InlineVector (the scene records' small lists).
+template <class A, class V, class F> void list(A &a, V &v, F &&each) {
+  using T = typename V::value_type;
   uint32_t n = static_cast<uint32_t>(v.size());
   if (!a.count(n)) return;
   if constexpr (A::reading) {
@@ -202,21 +204,6 @@ template <class A, class T, class F> void list(A &a, std::vector<T> &v, F &&each
     for (uint32_t i = 0; i < n && a.ok(); ++i) {
       v.emplace_back();
       each(v.back());
-    }
-  } else {
-    for (T &x : v) each(x);
-  }
-}
-
-template <class A, class T, uint32_t N, class F> void list(A &a, InlineVector<T, N> &v, F &&each) {
-  uint32_t n = static_cast<uint32_t>(v.size());
-  if (!a.count(n)) return;
-  if constexpr (A::reading) {
-    v.clear();
-    for (uint32_t i = 0; i < n && a.ok(); ++i) {
-      T x{};
-      each(x);
-      v.push_back(std::move(x));
     }
   } else {
     for (T &x : v) each(x);

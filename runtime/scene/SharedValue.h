@@ -6,9 +6,9 @@
 // a texture layer's transform, were inline in every record. In a scene built
 // by a loop most of them are the identity or the default material. 10^5
 // spheres held 154 MB of records, and the kernel's zeroing of those pages was
-// half of the command's start. Out of line, the default costs 8 bytes (a null CountedPtr), and
-// the converter (SceneConvert.h) stores one copy of a value repeated object
-// after object.
+// half of the command's start. Out of line, the default costs 8 bytes (a
+// null CountedPtr), and the converter (SceneConvert.h) stores one copy of a
+// value repeated object after object.
 //
 // "Default" is bit for bit: a transform that differs from the identity only
 // in the sign of a zero is stored, so what is read back is exactly what was
@@ -68,6 +68,13 @@ public:
   explicit operator bool() const { return block_ != nullptr; }
   // How many holders share the value (0: none is held).
   uint32_t use_count() const { return block_ ? block_->count.load(std::memory_order_acquire) : 0; }
+  // The value this holder alone holds, to change in place: a copy of
+  // `initial` when none is held, a copy of the shared one when it is shared.
+  T &unshared(const T &initial) {
+    if (!block_) *this = make(initial);
+    else if (use_count() > 1) *this = make(block_->value);
+    return block_->value;
+  }
 
   friend bool operator==(const CountedPtr &a, const CountedPtr &b) { return a.block_ == b.block_; }
   friend bool operator!=(const CountedPtr &a, const CountedPtr &b) { return a.block_ != b.block_; }
@@ -101,11 +108,7 @@ public:
   const T &operator*() const { return get(); }
 
   // A value this record alone holds, to change in place.
-  T &edit() {
-    if (!stored_) stored_ = CountedPtr<T>::make(defaultValue());
-    else if (stored_.use_count() > 1) stored_ = CountedPtr<T>::make(*stored_);
-    return *stored_;
-  }
+  T &edit() { return stored_.unshared(defaultValue()); }
 
   // True when nothing is stored: the value is T's default (bitwise).
   bool holdsDefault() const { return !stored_ || isDefaultValue(*stored_); }
@@ -155,11 +158,7 @@ public:
   const T *operator->() const { return &get(); }
   const T &operator*() const { return get(); }
 
-  T &edit() {
-    if (!stored_) stored_ = CountedPtr<T>::make();
-    else if (stored_.use_count() > 1) stored_ = CountedPtr<T>::make(*stored_);
-    return *stored_;
-  }
+  T &edit() { return stored_.unshared(defaultValue()); }
   OutOfLine &operator=(T value) {
     stored_ = CountedPtr<T>::make(std::move(value));
     return *this;

@@ -31,10 +31,11 @@ bool evenCell(double x, double y, double z, double width) {
 }
 
 LayerColor bitmapLayerColor(const TextureLayer &layer, const ImgHit &hit) {
-  const BitmapImage *image = layerBitmap(layer.pattern->bitmap, layer.pattern->file);
+  const TexturePattern &p = *layer.pattern;
+  const BitmapImage *image = layerBitmap(p.bitmap, p.file);
   if (!image) return {};
   Vec3 q = texturePoint(layer.transform, true, hit);
-  BitmapStencil s = bitmapStencil(*image, q.x, q.y, layer.pattern->resolution, layer.pattern->mosaic, layer.pattern->interpolation);
+  BitmapStencil s = bitmapStencil(*image, q.x, q.y, p.resolution, p.mosaic, p.interpolation);
   if (!s.inside) return {};
   LayerColor out;
   out.color = bitmapColor(*image, s, &out.coverage);
@@ -89,11 +90,13 @@ LayerColor textureLayerColor(const TextureLayer &layer, const ImgHit &hit, const
   case TextureLayer::Kind::Solid: return {layer.color1, 1};
   case TextureLayer::Kind::Checker: {
     Vec3 q = toTexture.point(object);
-    return {evenCell(q.x, q.y, q.z, layer.pattern->width) ? layer.color1 : layer.pattern->color2, 1};
+    const TexturePattern &p = *layer.pattern;
+    return {evenCell(q.x, q.y, q.z, p.width) ? layer.color1 : p.color2, 1};
   }
   case TextureLayer::Kind::SurfaceChecker: {
     Vec3 q = toTexture.point(surface);
-    return {evenCell(q.x, q.y, 0, layer.pattern->width) ? layer.color1 : layer.pattern->color2, 1};
+    const TexturePattern &p = *layer.pattern;
+    return {evenCell(q.x, q.y, 0, p.width) ? layer.color1 : p.color2, 1};
   }
   case TextureLayer::Kind::ColorMap:
   case TextureLayer::Kind::SurfaceColorMap:

@@ -47,14 +47,15 @@ Object text(const std::string &s, Vec3 first, Vec3 second, double dimension, dou
             uint8_t vAlign, double conic) {
   Object o{};
   o.kind = Object::Kind::Text;
-  o.sweep.edit().text = s;
-  o.sweep.edit().font = IMAGIN_TEST_FONT;
+  Sweep &sweep = o.sweep.edit();
+  sweep.text = s;
+  sweep.font = IMAGIN_TEST_FONT;
   o.points = {first, second};
   o.scalars = {dimension};
-  o.sweep.edit().spacing = spacing;
-  o.sweep.edit().hAlignment = hAlign;
-  o.sweep.edit().vAlignment = vAlign;
-  o.sweep.edit().conicFactor = conic;
+  sweep.spacing = spacing;
+  sweep.hAlignment = hAlign;
+  sweep.vAlignment = vAlign;
+  sweep.conicFactor = conic;
   return o;
 }
 

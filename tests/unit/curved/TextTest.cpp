@@ -21,15 +21,16 @@ Object textObject(const std::string &text, double dimension = 1, uint8_t h = 0, 
                   double spacing = 0, double conic = 1) {
   Object o{};
   o.kind = Object::Kind::Text;
-  o.sweep.edit().text = text;
-  o.sweep.edit().font = kFont;
+  Sweep &sweep = o.sweep.edit();
+  sweep.text = text;
+  sweep.font = kFont;
   // From z = 1 down to z = 0: read from above, glyph (x, y) is world (x, y).
   o.points = {{0, 0, 1}, {0, 0, 0}};
   o.scalars = {dimension};
-  o.sweep.edit().hAlignment = h;
-  o.sweep.edit().vAlignment = v;
-  o.sweep.edit().spacing = spacing;
-  o.sweep.edit().conicFactor = conic;
+  sweep.hAlignment = h;
+  sweep.vAlignment = v;
+  sweep.spacing = spacing;
+  sweep.conicFactor = conic;
   return o;
 }
 
