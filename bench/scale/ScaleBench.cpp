@@ -21,6 +21,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -54,8 +55,13 @@ double processCpu() {
   return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
+constexpr int kTile = 16;   // Renderer.cpp's tile size
+
 // Nearest-hit queries of every primary ray (pixel centers), on `threads`
-// threads: the thread-CPU seconds they took in all (the machine may be shared).
+// threads, in the renderer's order (16x16 tiles; a scanline order made the
+// 10^6 query some 8% dearer: a row's rays share less of the tree with the
+// row before, which is 640 rays back): the thread-CPU seconds they took in
+// all (the machine may be shared).
 double nearestSeconds(const SceneGeometry &g, const CameraModel &cam, int w, int h, int threads, uint64_t &hits) {
   std::vector<uint64_t> counts(size_t(threads) * 8, 0);
   std::vector<double> cpu(size_t(threads) * 8, 0);
@@ -64,12 +70,17 @@ double nearestSeconds(const SceneGeometry &g, const CameraModel &cam, int w, int
     pool.emplace_back([&, k] {
       double c0 = threadCpu();
       uint64_t c = 0;
-      for (int y = k; y < h; y += threads) {
-        for (int x = 0; x < w; ++x) {
-          Ray ray;
-          if (!cam.primaryRay(x + 0.5, y + 0.5, {0.5, 0.5}, ray)) continue;
-          SceneHit hit;
-          c += g.nearest(ray, 0, INFINITY, hit);
+      // Tiles dealt round-robin here, from a shared counter in the renderer.
+      const int tilesX = (w + kTile - 1) / kTile, tilesY = (h + kTile - 1) / kTile;
+      for (int tile = k; tile < tilesX * tilesY; tile += threads) {
+        const int x0 = tile % tilesX * kTile, y0 = tile / tilesX * kTile;
+        for (int y = y0; y < std::min(h, y0 + kTile); ++y) {
+          for (int x = x0; x < std::min(w, x0 + kTile); ++x) {
+            Ray ray;
+            if (!cam.primaryRay(x + 0.5, y + 0.5, {0.5, 0.5}, ray)) continue;
+            SceneHit hit;
+            c += g.nearest(ray, 0, INFINITY, hit);
+          }
         }
       }
       counts[size_t(k) * 8] = c;
