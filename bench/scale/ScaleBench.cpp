@@ -7,13 +7,17 @@
 //  - a 640x480 1 spp frame (Whitted shading, primary and shadow rays) on
 //    `--threads` threads (default 2): seconds and ns per ray,
 //  - the cost of a bare nearest-hit query (no shading) per primary ray, whose
-//    growth with n must be at most logarithmic: printed against log2(n).
+//    growth with n must be at most logarithmic: printed against log2(n),
+//  - the work of those queries (nodes visited, spheres tested), which is what
+//    the tree's logarithm governs, and the time per step of it, which memory
+//    latency does.
 //
 //   scale_bench [--min N] [--max N] [--threads T] [--width W --height H] [--quick]
 #include "SphereField.h"
 
 #include "runtime/platform/HugePages.h"
 #include "runtime/render/CameraModel.h"
+#include "runtime/render/CompactSphereNode.h"
 #include "runtime/render/RenderImage.h"
 #include "runtime/render/SceneGeometry.h"
 
@@ -57,11 +61,22 @@ double processCpu() {
 
 constexpr int kTile = 16;   // Renderer.cpp's tile size
 
+// Calls f(x, y) for the pixels of worker k of `threads` in the renderer's
+// order: 16x16 tiles, row by row inside each (dealt round-robin here, from a
+// shared counter in the renderer). A scanline order made the 10^6 query some
+// 8% dearer: a row's rays share less of the tree with the row before, which
+// is 640 rays back.
+template <class F> void forTilePixels(int w, int h, int k, int threads, F &&f) {
+  const int tilesX = (w + kTile - 1) / kTile, tilesY = (h + kTile - 1) / kTile;
+  for (int tile = k; tile < tilesX * tilesY; tile += threads) {
+    const int x0 = tile % tilesX * kTile, y0 = tile / tilesX * kTile;
+    for (int y = y0; y < std::min(h, y0 + kTile); ++y)
+      for (int x = x0; x < std::min(w, x0 + kTile); ++x) f(x, y);
+  }
+}
+
 // Nearest-hit queries of every primary ray (pixel centers), on `threads`
-// threads, in the renderer's order (16x16 tiles; a scanline order made the
-// 10^6 query some 8% dearer: a row's rays share less of the tree with the
-// row before, which is 640 rays back): the thread-CPU seconds they took in
-// all (the machine may be shared).
+// threads: the thread-CPU seconds they took in all (the machine may be shared).
 double nearestSeconds(const SceneGeometry &g, const CameraModel &cam, int w, int h, int threads, uint64_t &hits) {
   std::vector<uint64_t> counts(size_t(threads) * 8, 0);
   std::vector<double> cpu(size_t(threads) * 8, 0);
@@ -70,19 +85,12 @@ double nearestSeconds(const SceneGeometry &g, const CameraModel &cam, int w, int
     pool.emplace_back([&, k] {
       double c0 = threadCpu();
       uint64_t c = 0;
-      // Tiles dealt round-robin here, from a shared counter in the renderer.
-      const int tilesX = (w + kTile - 1) / kTile, tilesY = (h + kTile - 1) / kTile;
-      for (int tile = k; tile < tilesX * tilesY; tile += threads) {
-        const int x0 = tile % tilesX * kTile, y0 = tile / tilesX * kTile;
-        for (int y = y0; y < std::min(h, y0 + kTile); ++y) {
-          for (int x = x0; x < std::min(w, x0 + kTile); ++x) {
-            Ray ray;
-            if (!cam.primaryRay(x + 0.5, y + 0.5, {0.5, 0.5}, ray)) continue;
-            SceneHit hit;
-            c += g.nearest(ray, 0, INFINITY, hit);
-          }
-        }
-      }
+      forTilePixels(w, h, k, threads, [&](int x, int y) {
+        Ray ray;
+        if (!cam.primaryRay(x + 0.5, y + 0.5, {0.5, 0.5}, ray)) return;
+        SceneHit hit;
+        c += g.nearest(ray, 0, INFINITY, hit);
+      });
       counts[size_t(k) * 8] = c;
       cpu[size_t(k) * 8] = threadCpu() - c0;
     });
@@ -95,6 +103,24 @@ double nearestSeconds(const SceneGeometry &g, const CameraModel &cam, int w, int
     total += cpu[size_t(k) * 8];
   }
   return total;
+}
+
+// The work of the same primary rays in the sphere set alone (the floor left
+// out): nodes visited and spheres tested, summed over the picture.
+TraversalCounts sphereSetWork(const SceneGeometry &g, const CameraModel &cam, int w, int h) {
+  TraversalCounts counts;
+  const CompactSphereNode *set = nullptr;
+  for (size_t i = 0; i < g.topLevelCount() && !set; ++i)
+    set = dynamic_cast<const CompactSphereNode *>(&g.topLevelNode(i));
+  if (!set) return counts;
+  forTilePixels(w, h, 0, 1, [&](int x, int y) {
+    Ray ray;
+    if (!cam.primaryRay(x + 0.5, y + 0.5, {0.5, 0.5}, ray)) return;
+    uint32_t payload;
+    double t;
+    set->set().nearestCounted(ray, 0, INFINITY, payload, t, counts);
+  });
+  return counts;
 }
 
 } // namespace
@@ -120,8 +146,8 @@ int main(int argc, char **argv) {
   if (threads < 1) threads = 1;
   std::printf("scale_bench: %dx%d, 1 spp, %d threads, heap %s\n", width, height, threads,
               hugePages ? "advised for huge pages" : "in 4 KiB pages");
-  std::printf("%9s %9s %9s %10s %9s %11s %9s %10s %11s %9s\n", "objects", "build_s", "build_cpu", "B/sphere", "frame_s", "frame_cpu/T",
-              "ns/ray", "query_ns", "query/log2n", "ratio");
+  std::printf("%9s %9s %9s %10s %9s %11s %9s %10s %11s %9s %10s %10s %8s\n", "objects", "build_s", "build_cpu", "B/sphere",
+              "frame_s", "frame_cpu/T", "ns/ray", "query_ns", "query/log2n", "ratio", "nodes/ray", "tests/ray", "ns/step");
   double firstPerLog = 0;
   int first = 1000;
   while (first < minN) first *= 10;
@@ -147,6 +173,9 @@ int main(int argc, char **argv) {
     double queryNs = q * 1e9 / (double(width) * height);
     double perLog = queryNs / std::log2(double(n));
     if (firstPerLog == 0) firstPerLog = perLog;
+    const TraversalCounts work = sphereSetWork(g, cam, width, height);
+    const double rays = double(width) * height;
+    const double nodesPerRay = double(work.nodes) / rays, testsPerRay = double(work.spheres) / rays;
 
     RenderOptions o;
     o.width = width;
@@ -163,14 +192,17 @@ int main(int argc, char **argv) {
     // CPU seconds of the render without its build (measured above).
     double frameCpu = processCpu() - f0 - buildCpu;
     double nsPerRay = frameCpu * 1e9 / double(stats.rays);
-    std::printf("%9d %9.3f %9.3f %10.1f %9.3f %11.3f %9.1f %10.1f %11.2f %9.2f\n", n, build, buildCpu, perSphere,
-                stats.renderSeconds, frameCpu / threads, nsPerRay, queryNs, perLog, perLog / firstPerLog);
+    std::printf("%9d %9.3f %9.3f %10.1f %9.3f %11.3f %9.1f %10.1f %11.2f %9.2f %10.2f %10.2f %8.1f\n", n, build,
+                buildCpu, perSphere, stats.renderSeconds, frameCpu / threads, nsPerRay, queryNs, perLog,
+                perLog / firstPerLog, nodesPerRay, testsPerRay, queryNs / (nodesPerRay + testsPerRay));
     std::fflush(stdout);
   }
   std::printf("build_s: geometry and BVH (wall; build_cpu: CPU of all threads); B/sphere: heap growth across the build / n;\n"
               "frame_s: wall time of the frame (build excluded); frame_cpu/T: its CPU time over the T threads\n"
               "(the wall time on T cores of its own); ns/ray: CPU ns per ray traced (shading included);\n"
               "query_ns: CPU ns per nearest-hit query of a primary ray (no shading);\n"
-              "ratio: query_ns/log2(n) relative to 10^3 (<= 1: growth at most logarithmic)\n");
+              "ratio: query_ns/log2(n) relative to 10^3 (<= 1: growth at most logarithmic);\n"
+              "nodes/ray, tests/ray: tree nodes visited and spheres tested by the same queries in the sphere set\n"
+              "(the floor left out); ns/step: query_ns over their sum (what memory adds to a step of the work)\n");
   return 0;
 }

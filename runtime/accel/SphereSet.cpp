@@ -78,10 +78,13 @@ template <class Walk> void withBoxTest(const WideRay &r, Walk &&walk) {
 
 } // namespace
 
-bool SphereSet::nearest(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t) const {
+template <bool kCount>
+bool SphereSet::nearestWith(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t,
+                            TraversalCounts *counts) const {
   const double a = dot(ray.dir, ray.dir);
   if (!(a > 0)) return false;
   if (records_.size() <= kDirectTestMax) {
+    if constexpr (kCount) counts->spheres += records_.size();
     bool found = false;
     for (size_t i = 0; i < records_.size(); ++i) {
       double th;
@@ -95,7 +98,10 @@ bool SphereSet::nearest(const Ray &ray, double tMin, double tMax, uint32_t &payl
   }
   if (usesAvx2()) {
     uint32_t slot;
-    if (!avx2::sphereNearest(bvh8_, records_.data(), ray, a, tMin, tMax, slot, t)) return false;
+    bool hit;
+    if constexpr (kCount) hit = avx2::sphereNearestCounted(bvh8_, records_.data(), ray, a, tMin, tMax, slot, t, *counts);
+    else hit = avx2::sphereNearest(bvh8_, records_.data(), ray, a, tMin, tMax, slot, t);
+    if (!hit) return false;
     payload = payload_[slot];
     return true;
   }
@@ -103,8 +109,15 @@ bool SphereSet::nearest(const Ray &ray, double tMin, double tMax, uint32_t &payl
   bool found = false;
   const Record *records = records_.data();
   const WideRay r(ray, bvh_);
+  auto visit = [counts] {
+    if constexpr (kCount) ++counts->nodes;
+  };
   withBoxTest(r, [&](const auto &test) {
     wide::nearest(bvh_, test, tMin, tMax, [&](uint32_t first, uint32_t count, double &tFar) {
+      if constexpr (kCount) {
+        ++counts->leaves;
+        counts->spheres += count;
+      }
       for (uint32_t i = first; i < first + count; ++i) {
         double th;
         if (crossing(records[i], ray, a, tMin, tFar, th)) {
@@ -114,10 +127,19 @@ bool SphereSet::nearest(const Ray &ray, double tMin, double tMax, uint32_t &payl
         }
       }
       return false;
-    });
+    }, visit);
   });
   if (found) t = tMax;
   return found;
+}
+
+bool SphereSet::nearest(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t) const {
+  return nearestWith<false>(ray, tMin, tMax, payload, t, nullptr);
+}
+
+bool SphereSet::nearestCounted(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t,
+                               TraversalCounts &counts) const {
+  return nearestWith<true>(ray, tMin, tMax, payload, t, &counts);
 }
 
 bool SphereSet::any(const Ray &ray, double tMin, double tMax) const {

@@ -19,6 +19,12 @@
 
 namespace imagin {
 
+// The work of nearest-hit queries (SphereSet::nearestCounted): nodes of the
+// tree visited, leaves opened, spheres tested.
+struct TraversalCounts {
+  uint64_t nodes = 0, leaves = 0, spheres = 0;
+};
+
 class SphereSet {
 public:
   struct Record {
@@ -65,6 +71,10 @@ public:
 
   // Nearest sphere crossed with tMin < t < tMax: its payload and t.
   bool nearest(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t) const;
+  // The same query, adding its work to `counts` (benchmarks: whether the work
+  // a ray costs grows as log n, apart from what memory adds to its time).
+  bool nearestCounted(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t,
+                      TraversalCounts &counts) const;
   // Whether any sphere is crossed with tMin < t < tMax.
   bool any(const Ray &ray, double tMin, double tMax) const;
   // Calls f(payload) for every sphere whose box the segment [tMin, tMax] meets.
@@ -103,6 +113,11 @@ public:
   }
 
 private:
+  // nearest() (kCount false, counts unused) and nearestCounted().
+  template <bool kCount>
+  bool nearestWith(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t,
+                   TraversalCounts *counts) const;
+
   std::vector<Record> records_;
   std::vector<double> radii_;   // only until build()
   std::vector<uint32_t> payload_;

@@ -79,8 +79,9 @@ IMAGIN_AVX2 inline void prefetch(const Node *n) {
 
 // Calls leaf(first, count, tMax) for the leaves the ray enters before tMax,
 // nearest entry first; leaf may lower tMax.
-template <class Leaf>
-IMAGIN_AVX2 void nearestWalk(const WideBvh8 &bvh, const WideRay &r, double tMin, double &tMax, Leaf &&leaf) {
+template <class Leaf, class Visit>
+IMAGIN_AVX2 void nearestWalk(const WideBvh8 &bvh, const WideRay &r, double tMin, double &tMax, Leaf &&leaf,
+                             Visit visit) {
   const Node *nodes = bvh.nodes().data();
   Lanes l;
   setLanes(r, l);
@@ -92,6 +93,7 @@ IMAGIN_AVX2 void nearestWalk(const WideBvh8 &bvh, const WideRay &r, double tMin,
   uint32_t node = 0;
   for (;;) {
     const Node &n = nodes[node];
+    visit();
     __m256 t0;
     unsigned mask = testNode(n, l, vMin, vMax, t0);
     alignas(32) float tEnter[8];
@@ -162,11 +164,15 @@ bool available() {
   return yes;
 }
 
-IMAGIN_AVX2 bool sphereNearest(const WideBvh8 &bvh, const SphereSet::Record *records, const Ray &ray, double a,
-                               double tMin, double tMax, uint32_t &slot, double &t) {
+// sphereNearest's body; visit() is told of every node, counted() of every
+// leaf's sphere count.
+template <class Visit, class Counted>
+IMAGIN_AVX2 inline bool nearestIn(const WideBvh8 &bvh, const SphereSet::Record *records, const Ray &ray, double a,
+                                  double tMin, double tMax, uint32_t &slot, double &t, Visit visit, Counted counted) {
   if (bvh.empty()) return false;
   bool found = false;
   auto leaf = [&](uint32_t first, uint32_t count, double &tFar) {
+    counted(count);
     for (uint32_t i = first; i < first + count; ++i) {
       double th;
       if (SphereSet::crossing(records[i], ray, a, tMin, tFar, th)) {
@@ -178,15 +184,29 @@ IMAGIN_AVX2 bool sphereNearest(const WideBvh8 &bvh, const SphereSet::Record *rec
   };
   const WideRay r(ray, bvh);
   if (r.floatSafe) {
-    nearestWalk(bvh, r, tMin, tMax, leaf);
+    nearestWalk(bvh, r, tMin, tMax, leaf, visit);
   } else {
     wide::nearest(bvh, wide::DoubleBoxTest(r), tMin, tMax, [&](uint32_t first, uint32_t count, double &tFar) {
       leaf(first, count, tFar);
       return false;
-    });
+    }, visit);
   }
   if (found) t = tMax;
   return found;
+}
+
+IMAGIN_AVX2 bool sphereNearest(const WideBvh8 &bvh, const SphereSet::Record *records, const Ray &ray, double a,
+                               double tMin, double tMax, uint32_t &slot, double &t) {
+  return nearestIn(bvh, records, ray, a, tMin, tMax, slot, t, wide::NoVisitCount{}, [](uint32_t) {});
+}
+
+IMAGIN_AVX2 bool sphereNearestCounted(const WideBvh8 &bvh, const SphereSet::Record *records, const Ray &ray,
+                                      double a, double tMin, double tMax, uint32_t &slot, double &t,
+                                      TraversalCounts &counts) {
+  return nearestIn(bvh, records, ray, a, tMin, tMax, slot, t, [&] { ++counts.nodes; }, [&](uint32_t n) {
+    ++counts.leaves;
+    counts.spheres += n;
+  });
 }
 
 IMAGIN_AVX2 bool sphereAny(const WideBvh8 &bvh, const SphereSet::Record *records, const Ray &ray, double a,
@@ -223,6 +243,10 @@ bool sphereNearest(const WideBvh8 &, const SphereSet::Record *, const Ray &, dou
   return false;
 }
 bool sphereAny(const WideBvh8 &, const SphereSet::Record *, const Ray &, double, double, double) { return false; }
+bool sphereNearestCounted(const WideBvh8 &, const SphereSet::Record *, const Ray &, double, double, double,
+                          uint32_t &, double &, TraversalCounts &) {
+  return false;
+}
 int boxMask(const WideBvhNode8 &, const WideRay &, float, float, float[8]) { return 0; }
 
 #endif

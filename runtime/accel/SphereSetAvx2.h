@@ -17,6 +17,9 @@ bool sphereNearest(const WideBvh8 &bvh, const SphereSet::Record *records, const 
                    double tMax, uint32_t &slot, double &t);
 bool sphereAny(const WideBvh8 &bvh, const SphereSet::Record *records, const Ray &ray, double a, double tMin,
                double tMax);
+// sphereNearest, adding its work to `counts`.
+bool sphereNearestCounted(const WideBvh8 &bvh, const SphereSet::Record *records, const Ray &ray, double a,
+                          double tMin, double tMax, uint32_t &slot, double &t, TraversalCounts &counts);
 
 // The AVX2 float slab test of one node's eight children against [tMin, tMax]
 // (bit k: child k may be entered, tEnter[k] its entry), for tests. Requires

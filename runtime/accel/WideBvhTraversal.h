@@ -126,10 +126,17 @@ struct StackEntry {
   for (int i = 0; i < k; ++i) stack[top++] = hit[i];
 }
 
+// What a walk tells of its work: every product path passes nothing; a
+// benchmark passes a counter of the nodes visited (SphereSet::nearestCounted).
+struct NoVisitCount {
+  void operator()() const {}
+};
+
 // Calls leaf(first, count, tMax) for the leaves whose boxes the ray enters
 // before tMax, nearest entry first; leaf may lower tMax and returns true to stop.
-template <int W, class Test, class Leaf>
-void nearest(const WideTree<W> &bvh, const Test &test, double tMin, double &tMax, Leaf &&leaf) {
+// visit() is called for every node visited.
+template <int W, class Test, class Leaf, class Visit = NoVisitCount>
+void nearest(const WideTree<W> &bvh, const Test &test, double tMin, double &tMax, Leaf &&leaf, Visit visit = {}) {
   using Node = WideNode<W>;
   if (bvh.empty()) return;
   const Node *nodes = bvh.nodes().data();
@@ -141,6 +148,7 @@ void nearest(const WideTree<W> &bvh, const Test &test, double tMin, double &tMax
   uint32_t node = 0;
   for (;;) {
     const Node &n = nodes[node];
+    visit();
     float tEnter[W];
     unsigned mask = unsigned(test(n, tMinF, tMaxF, tMin, tMax, tEnter));
     StackEntry hit[W];

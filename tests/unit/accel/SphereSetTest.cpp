@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 using namespace imagin;
@@ -184,6 +185,57 @@ TEST_P(SphereSetQueries, TinySpheresAndCoordinatesBeyondFloats) {
   const Vec3 off{4e38, 0, -4e38};
   fill(huge, 500, 17, off, 1e37, 1e35, 1e36);
   checkAgainstBrute(huge, 18, off, 1e37, 2000);
+}
+
+// The counted query (benchmarks) answers exactly as nearest() and counts its
+// work: a ray that hits opened a leaf and visited the root at least; the
+// spheres tested are at least the leaves opened and at most all of them; a
+// larger cloud of the same density costs more nodes a ray, as a deeper tree
+// should.
+TEST_P(SphereSetQueries, CountedQueryAnswersAsNearestAndCountsItsWork) {
+  auto work = [](int n, double extent, TraversalCounts &total, int &hits) {
+    Cloud c;
+    fill(c, n, 31, {0, 0, 0}, extent, 0.1, 0.4);
+    std::mt19937_64 rng(32);
+    hits = 0;
+    for (int k = 0; k < 3000; ++k) {
+      Ray ray = awkwardRay(c, rng, k, {0, 0, 0}, extent);
+      uint32_t id = 0, cid = 0;
+      double t = 0, ct = 0;
+      TraversalCounts one;
+      const bool got = c.set.nearest(ray, 0, INFINITY, id, t);
+      ASSERT_EQ(c.set.nearestCounted(ray, 0, INFINITY, cid, ct, one), got) << k;
+      if (got) {
+        ASSERT_EQ(cid, id) << k;
+        ASSERT_EQ(ct, t) << k;
+        EXPECT_GE(one.nodes, 1u) << k;
+        EXPECT_GE(one.leaves, 1u) << k;
+        ++hits;
+      }
+      EXPECT_GE(one.spheres, one.leaves) << k;
+      EXPECT_LE(one.spheres, uint64_t(n)) << k;
+      total.nodes += one.nodes;
+      total.leaves += one.leaves;
+      total.spheres += one.spheres;
+    }
+  };
+  TraversalCounts small, large;
+  int smallHits = 0, largeHits = 0;
+  work(500, 5, small, smallHits);
+  work(8000, 5 * std::cbrt(16.0), large, largeHits);
+  EXPECT_GT(smallHits, 300);
+  EXPECT_GT(largeHits, 300);
+  EXPECT_GT(double(large.nodes) / largeHits, double(small.nodes) / smallHits);
+
+  // Up to kDirectTestMax spheres no tree is walked: every sphere is tested.
+  Cloud few;
+  fill(few, int(SphereSet::kDirectTestMax), 33, {0, 0, 0}, 1.5, 0.4, 1.2);
+  TraversalCounts direct;
+  uint32_t id;
+  double t;
+  few.set.nearestCounted({{0, 0, -10}, {0, 0, 1}}, 0, INFINITY, id, t, direct);
+  EXPECT_EQ(direct.nodes, 0u);
+  EXPECT_EQ(direct.spheres, SphereSet::kDirectTestMax);
 }
 
 TEST(SphereSet, DivisionFreeRejectionKeepsEveryHit) {
