@@ -9,3 +9,9 @@ add_executable(adaptive_bench AdaptiveBench.cpp)
 target_link_libraries(adaptive_bench PRIVATE imagin_render imagin_frontend imagin_lower imagin_eval imagin_scene
                       imagin_ir)
 target_compile_definitions(adaptive_bench PRIVATE IMAGIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# A quick run (10^3 and 10^4 spheres at 160x120), so the benchmark never rots:
+# both rows printed, each with a positive count of nodes a ray.
+add_test(NAME scale_bench_quick COMMAND scale_bench --quick)
+set_tests_properties(scale_bench_quick PROPERTIES TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "\n +1000 [^\n]* [1-9][0-9]*\\.[0-9]+ +[0-9.]+ +[0-9.]+\n +10000 [^\n]* [1-9][0-9]*\\.[0-9]+ +[0-9.]+ +[0-9.]+\n")
