@@ -16,6 +16,7 @@
 #include "SphereField.h"
 
 #include "runtime/platform/HugePages.h"
+#include "runtime/platform/Seconds.h"
 #include "runtime/render/CameraModel.h"
 #include "runtime/render/CompactSphereNode.h"
 #include "runtime/render/RenderImage.h"
@@ -51,12 +52,6 @@ double threadCpu() {
 size_t heapInUse() {
   struct mallinfo2 m = mallinfo2();
   return m.uordblks + m.hblkhd;
-}
-
-double processCpu() {
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
 constexpr int kTile = 16;   // Renderer.cpp's tile size
@@ -154,10 +149,10 @@ int main(int argc, char **argv) {
   for (int n = first; n <= maxN; n *= 10) {
     Scene scene = bench::sphereField(n);
     size_t heap0 = heapInUse();
-    double t0 = now(), c0 = processCpu();
+    double t0 = now(), c0 = processCpuSeconds();
     SceneGeometry g;
     g.build(scene.objects, {});
-    double build = now() - t0, buildCpu = processCpu() - c0;
+    double build = now() - t0, buildCpu = processCpuSeconds() - c0;
     size_t heap1 = heapInUse();
     double perSphere = double(heap1 - heap0) / n;
 
@@ -184,13 +179,14 @@ int main(int argc, char **argv) {
     o.quiet = true;
     Image img;
     RenderStats stats;
-    double f0 = processCpu();
     if (!renderImage(scene, o, img, error, &stats)) {
       std::fprintf(stderr, "scale_bench: %s\n", error.c_str());
       return 1;
     }
-    // CPU seconds of the render without its build (measured above).
-    double frameCpu = processCpu() - f0 - buildCpu;
+    // CPU seconds of the render without its own build. (Until session 15 this
+    // was the CPU of renderImage less the build above: the render's second
+    // build, into fresh pages, made 10^6's ns/ray swing from 570 to 1370.)
+    double frameCpu = stats.renderCpuSeconds;
     double nsPerRay = frameCpu * 1e9 / double(stats.rays);
     std::printf("%9d %9.3f %9.3f %10.1f %9.3f %11.3f %9.1f %10.1f %11.2f %9.2f %10.2f %10.2f %8.1f\n", n, build,
                 buildCpu, perSphere, stats.renderSeconds, frameCpu / threads, nsPerRay, queryNs, perLog,

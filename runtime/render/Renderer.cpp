@@ -88,6 +88,7 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
   double buildSeconds = secondsSince(buildStart);
 
   auto renderStart = std::chrono::steady_clock::now();
+  const double renderCpuStart = processCpuSeconds();
   RenderOptions opts = options;
   if (opts.maxDepth < 0) opts.maxDepth = 0;
   if (adaptive) opts.spp = opts.sppMax;   // shadow samples per pixel sample as for sppMax
@@ -144,6 +145,7 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
   if (stats) {
     stats->buildSeconds = buildSeconds;
     stats->renderSeconds = secondsSince(renderStart);
+    stats->renderCpuSeconds = processCpuSeconds() - renderCpuStart;
     stats->rays = 0;
     stats->samplesPerPixel =
         subdivided ? subdivisionResult.meanSamples : adaptive ? adaptiveResult.meanSamples : double(spp);

@@ -71,6 +71,7 @@ struct RenderOptions {
 
 struct RenderStats {
   double buildSeconds = 0, renderSeconds = 0;
+  double renderCpuSeconds = 0;   // CPU time of the process over renderSeconds (all threads)
   double outputSeconds = 0;     // render(): writing the picture
   uint64_t rays = 0;
   double samplesPerPixel = 0;   // mean over the picture (spp, or what adaptive sampling took)

@@ -146,6 +146,25 @@ TEST(Render, FresnelReflectanceOfAGlassSlabAtNormalIncidence) {
   EXPECT_NEAR(img.at(4, 4).x, 0.04, 1e-6);
 }
 
+// The render's figures: its CPU time is that of the render alone (the build
+// has its own wall time), positive, and within what its threads could use in
+// its wall time.
+TEST(Render, StatsGiveTheRendersCpuTime) {
+  Scene s = sphereOnFloor();
+  RenderOptions o = small(96, 96);
+  o.spp = 16;
+  o.threads = 2;
+  Image img;
+  std::string error;
+  RenderStats stats;
+  ASSERT_TRUE(renderImage(s, o, img, error, &stats)) << error;
+  EXPECT_GT(stats.rays, uint64_t(96 * 96 * 16));
+  EXPECT_GT(stats.renderSeconds, 0);
+  EXPECT_GT(stats.renderCpuSeconds, 0);
+  // Two threads can use at most twice the wall time (a margin for clock granularity).
+  EXPECT_LE(stats.renderCpuSeconds, 2 * stats.renderSeconds + 0.01);
+}
+
 TEST(Render, MissingCameraIsAnError) {
   Scene s = sphereOnFloor();
   s.camera.reset();

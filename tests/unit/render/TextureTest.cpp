@@ -116,7 +116,7 @@ TEST(Texture, CompiledShaderIsCalledWithAFullHit) {
   cyl.material.edit().diffusion = {1, 1, 1};
   s.objects = {cyl};
   ImgTextureFn fns[] = {fakeTexture};
-  ShaderTable table{1, fns, 0, nullptr, 0, nullptr};
+  ShaderTable table{1, fns, 0, nullptr, 0, nullptr, 0, nullptr, 0, nullptr};
   RenderOptions o;
   o.width = 33;
   o.height = 33;
@@ -138,5 +138,7 @@ TEST(Texture, CompiledShaderIsCalledWithAFullHit) {
   EXPECT_NEAR(ob.z, w.z + 0.25, 1e-9);
   Vec3 n{lastHit.normal[0], lastHit.normal[1], lastHit.normal[2]};
   EXPECT_NEAR(length(n), 1, 1e-12);
-  if (lastHit.part == 0) EXPECT_NEAR(std::hypot(ob.x, ob.y), 0.5, 1e-9);
+  if (lastHit.part == 0) {
+    EXPECT_NEAR(std::hypot(ob.x, ob.y), 0.5, 1e-9);
+  }
 }
