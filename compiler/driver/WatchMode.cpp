@@ -74,6 +74,11 @@ public:
   }
 
   int run() {
+    std::string bad;
+    if (!checkPicturePath(output_, bad)) {
+      std::cerr << "imaginc: error: " << bad << "\n";
+      return 1;
+    }
     installStopHandlers();
     int64_t rebuilds = 0;
     int status = 0;

@@ -46,6 +46,11 @@ inline double displayedValue(double v) { return std::isfinite(v) ? std::clamp(v,
 bool writeImage(const Image &image, const std::string &path, int pngBits, std::string &error,
                 int threads = 1);
 
+// Whether `path` can name a picture, checked before a render spends its time:
+// not a directory, and an extension of .png or .bmp (any case) or none (PNG).
+// False with a message in `error` ("cannot write 'x.jpg': ...") otherwise.
+bool checkPicturePath(const std::string &path, std::string &error);
+
 bool writePng(const Image &image, const std::string &path, int bits, std::string &error, int threads = 1);
 bool writeBmp(const Image &image, const std::string &path, std::string &error);
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #if defined(__SSE2__)
@@ -59,7 +60,31 @@ static bool isBmpPath(const std::string &path) {
   return ext == ".bmp";
 }
 
+bool checkPicturePath(const std::string &path, std::string &error) {
+  struct stat st;
+  if ((!path.empty() && path.back() == '/') || (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))) {
+    error = "cannot write '" + path + "': it is a directory";
+    return false;
+  }
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash) || dot + 1 == path.size()) return true;
+  std::string ext = path.substr(dot);
+  for (char &c : ext) c = char(std::tolower(unsigned(c)));
+  if (ext == ".png" || ext == ".bmp") return true;
+  error = "cannot write '" + path + "': a picture is .png or .bmp, not " + path.substr(dot) +
+          " (a video, .mp4, .mkv or .webm, is an animation's: give --frames N)";
+  return false;
+}
+
 namespace {
+
+// The writers name the file they failed on, here the temporary one: the
+// message names the user's instead.
+void nameTheTarget(std::string &error, const std::string &tmp, const std::string &path) {
+  for (size_t at = error.find(tmp); at != std::string::npos; at = error.find(tmp, at + path.size()))
+    error.replace(at, tmp.size(), path);
+}
 
 // Writes through `writeTo` to a temporary file beside `path`, then renames it
 // over `path`: a reader never sees half a picture, and a failure leaves
@@ -70,6 +95,7 @@ template <class WriteTo> bool writeAtomically(const std::string &path, std::stri
   std::string tmp = path + ".tmp" + std::to_string(getpid());
   if (!writeTo(tmp)) {
     std::remove(tmp.c_str());
+    nameTheTarget(error, tmp, path);
     return false;
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {

@@ -179,6 +179,7 @@ bool renderWith(const ImgTracerVariant &tracer, const Scene &scene, const Render
     error = "no output file given";
     return false;
   }
+  if (!checkPicturePath(options.output, error)) return false;
   Image image;
   const int bits = options.pngDepth == 16 ? 16 : 8;
   const int threads = resolveThreadCount(options.threads);
