@@ -3,6 +3,8 @@
 
 #include "runtime/exe/FrameScenes.h"
 #include "runtime/exe/StatsReport.h"
+#include "runtime/image/Image.h"
+#include "runtime/image/PngStrips.h"
 #include "runtime/platform/Seconds.h"
 #include "runtime/render/RenderImage.h"
 #include "runtime/render/TileScheduler.h"
@@ -180,6 +182,13 @@ int renderTile(const ImgCompiledScene &compiled, const SceneRunSettings &setting
   auto rect = tileRect(spec, settings.render.width, settings.render.height, error);
   if (!rect) {
     reportSceneMessage(compiled, settings, 0, "error", "--tile: " + error);
+    return 1;
+  }
+  // A tile is a PNG (merge-tiles reads its placement from the file).
+  if (!checkPicturePath(settings.render.output, error) || !isPngPath(settings.render.output)) {
+    if (error.empty())
+      error = "cannot write '" + settings.render.output + "': a tile is a .png picture (merge-tiles assembles them)";
+    reportSceneMessage(compiled, settings, 0, "error", error);
     return 1;
   }
   Scene built;

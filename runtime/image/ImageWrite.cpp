@@ -73,7 +73,7 @@ bool checkPicturePath(const std::string &path, std::string &error) {
   for (char &c : ext) c = char(std::tolower(unsigned(c)));
   if (ext == ".png" || ext == ".bmp") return true;
   error = "cannot write '" + path + "': a picture is .png or .bmp, not " + path.substr(dot) +
-          " (a video, .mp4, .mkv or .webm, is an animation's: give --frames N)";
+          "; a video (.mp4, .mkv, .webm) is rendered from an animation (--frames N)";
   return false;
 }
 

@@ -1,6 +1,7 @@
 // Frames of an animation to numbered pictures or a video.
 #include "runtime/video/FrameSink.h"
 
+#include "runtime/image/Image.h"
 #include "runtime/video/TemporaryOutput.h"
 
 #include <cctype>
@@ -26,6 +27,7 @@ std::unique_ptr<FrameSink> FrameSink::open(const std::string &output, int64_t fr
   if (looksLikeFramePattern(output)) {
     sink->pattern_ = parseFramePattern(output, error);
     if (!sink->pattern_) return nullptr;
+    if (!checkPicturePath(sink->pattern_->name(0), error)) return nullptr;
     // `-o frames/f%04d.png` creates frames/ when it is missing.
     std::filesystem::path dir = std::filesystem::path(sink->pattern_->name(0)).parent_path();
     std::error_code ec;
@@ -42,6 +44,7 @@ std::unique_ptr<FrameSink> FrameSink::open(const std::string &output, int64_t fr
             "(.mp4, .mkv, .webm)";
     return nullptr;
   }
+  if (!checkPicturePath(output, error)) return nullptr;
   return sink;
 }
 
