@@ -1,6 +1,8 @@
 // merge-tiles, encode-frames and video-info as command lines.
 #include "runtime/video/VideoCommands.h"
 
+#include "runtime/image/Image.h"
+#include "runtime/image/PngStrips.h"
 #include "runtime/video/FramePattern.h"
 #include "runtime/video/Tiles.h"
 #include "runtime/video/VideoEncoder.h"
@@ -37,6 +39,12 @@ int mergeTilesCommand(const std::vector<std::string> &args, std::ostream &err) {
     return 2;
   }
   std::string error;
+  // The tiles are merged row by row into a PNG, whatever the name says.
+  if (!checkPicturePath(output, error) || !isPngPath(output)) {
+    if (error.empty()) error = "cannot write '" + output + "': the merged picture is a .png";
+    err << "merge-tiles: " << error << "\n";
+    return 1;
+  }
   if (!mergeTiles(tiles, output, error)) {
     err << "merge-tiles: " << error << "\n";
     return 1;
