@@ -18,7 +18,8 @@ endif()
 add_subdirectory(stress)
 # Golden pictures of every feature, with analytic checks (issues 4-6).
 add_subdirectory(golden)
-# Fuzzing (libFuzzer, built with clang when present).
+# Fuzzing: the parser under libFuzzer (built with clang when present), and
+# mutations of the suite's scenes through the whole pipeline.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()

@@ -1,4 +1,5 @@
-# A libFuzzer target for the lexer and parser (parseText on arbitrary bytes).
+# A libFuzzer target for the lexer and parser (parseText on arbitrary bytes),
+# and the pipeline mutation fuzzer (below).
 # The main build uses g++, which has no libFuzzer: this one target is built
 # by clang directly from the front end's sources, when clang++-19 is there.
 set(IMAGINC_FUZZ_CLANG /usr/bin/clang++-19)
@@ -24,4 +25,18 @@ if(EXISTS ${IMAGINC_FUZZ_CLANG})
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run-fuzzer.sh ${FUZZ_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/corpus
                    ${CMAKE_CURRENT_SOURCE_DIR}/imagin.dict ${CMAKE_CURRENT_BINARY_DIR}/fuzz-work)
   set_tests_properties(fuzz_parser PROPERTIES TIMEOUT 3600)
+endif()
+
+# Mutations of the project's own scenes through the whole pipeline (parse to
+# render, pipeline_fuzz.py): a fixed seed and case count, so every run tries
+# the same inputs; a crash, a hang, a failure without a message or a picture
+# left by a failed run fails the test and keeps the input in pipeline-fuzz/.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pipeline_fuzz
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_fuzz.py --imaginc $<TARGET_FILE:imaginc>
+                   --root ${CMAKE_SOURCE_DIR} --cases 300 --seed 1 --work ${CMAKE_CURRENT_BINARY_DIR}/pipeline-fuzz)
+  set_tests_properties(pipeline_fuzz PROPERTIES TIMEOUT 900)
+  add_test(NAME pipeline_fuzz_classifier
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_fuzz.py --check-classifier)
 endif()
