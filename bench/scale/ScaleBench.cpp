@@ -8,9 +8,9 @@
 //    `--threads` threads (default 2): seconds and ns per ray,
 //  - the cost of a bare nearest-hit query (no shading) per primary ray, whose
 //    growth with n must be at most logarithmic: printed against log2(n),
-//  - the work of those queries (nodes visited, spheres tested), which is what
-//    the tree's logarithm governs, and the time per step of it, which memory
-//    latency does.
+//  - the work of those queries (nodes visited, spheres tested), which the
+//    tree's logarithm governs, and the time a step of it takes, which grows
+//    once the tree and records outgrow the caches.
 //
 //   scale_bench [--min N] [--max N] [--threads T] [--width W --height H] [--quick]
 #include "SphereField.h"
@@ -141,8 +141,9 @@ int main(int argc, char **argv) {
   if (threads < 1) threads = 1;
   std::printf("scale_bench: %dx%d, 1 spp, %d threads, heap %s\n", width, height, threads,
               hugePages ? "advised for huge pages" : "in 4 KiB pages");
-  std::printf("%9s %9s %9s %10s %9s %11s %9s %10s %11s %9s %10s %10s %8s\n", "objects", "build_s", "build_cpu", "B/sphere",
-              "frame_s", "frame_cpu/T", "ns/ray", "query_ns", "query/log2n", "ratio", "nodes/ray", "tests/ray", "ns/step");
+  std::printf("%9s %9s %9s %10s %9s %11s %9s %10s %11s %9s %10s %10s %8s\n", "objects", "build_s", "build_cpu",
+              "B/sphere", "frame_s", "frame_cpu/T", "ns/ray", "query_ns", "query/log2n", "ratio", "nodes/ray",
+              "tests/ray", "ns/step");
   double firstPerLog = 0;
   int first = 1000;
   while (first < minN) first *= 10;
@@ -199,6 +200,6 @@ int main(int argc, char **argv) {
               "query_ns: CPU ns per nearest-hit query of a primary ray (no shading);\n"
               "ratio: query_ns/log2(n) relative to 10^3 (<= 1: growth at most logarithmic);\n"
               "nodes/ray, tests/ray: tree nodes visited and spheres tested by the same queries in the sphere set\n"
-              "(the floor left out); ns/step: query_ns over their sum (what memory adds to a step of the work)\n");
+              "(the floor left out); ns/step: query_ns over their sum (the time a step of the work takes)\n");
   return 0;
 }

@@ -185,10 +185,14 @@ int renderTile(const ImgCompiledScene &compiled, const SceneRunSettings &setting
     return 1;
   }
   // A tile is a PNG (merge-tiles reads its placement from the file).
-  if (!checkPicturePath(settings.render.output, error) || !isPngPath(settings.render.output)) {
-    if (error.empty())
-      error = "cannot write '" + settings.render.output + "': a tile is a .png picture (merge-tiles assembles them)";
+  const std::string &name = settings.render.output;
+  if (!checkPicturePath(name, error)) {
     reportSceneMessage(compiled, settings, 0, "error", error);
+    return 1;
+  }
+  if (!isPngPath(name)) {
+    reportSceneMessage(compiled, settings, 0, "error",
+                       "cannot write '" + name + "': a tile is a .png picture (merge-tiles assembles them)");
     return 1;
   }
   Scene built;

@@ -40,9 +40,12 @@ int mergeTilesCommand(const std::vector<std::string> &args, std::ostream &err) {
   }
   std::string error;
   // The tiles are merged row by row into a PNG, whatever the name says.
-  if (!checkPicturePath(output, error) || !isPngPath(output)) {
-    if (error.empty()) error = "cannot write '" + output + "': the merged picture is a .png";
+  if (!checkPicturePath(output, error)) {
     err << "merge-tiles: " << error << "\n";
+    return 1;
+  }
+  if (!isPngPath(output)) {
+    err << "merge-tiles: cannot write '" << output << "': the merged picture is a .png\n";
     return 1;
   }
   if (!mergeTiles(tiles, output, error)) {
