@@ -35,7 +35,7 @@ void CompactSphereNode::spans(const Ray &ray, SpanList &out) const {
   set_.forCandidates(ray, -INFINITY, INFINITY, [&](uint32_t id) {
     const Leaf *leaf = leaves_[id];
     IntervalList iv;
-    leaf->shape->intervals(ray, iv);
+    LeafShape(*leaf)->intervals(ray, iv);
     one.clear();
     for (const Interval &i : iv) one.push_back({{i.enter.t, leaf, i.enter, false}, {i.leave.t, leaf, i.leave, false}});
     merged.clear();
@@ -50,7 +50,7 @@ void CompactSphereNode::crossings(const Ray &ray, CrossingList &out) const {
   set_.forCandidates(ray, -INFINITY, INFINITY, [&](uint32_t id) {
     const Leaf *leaf = leaves_[id];
     HitList hl;
-    leaf->shape->crossings(ray, hl);
+    LeafShape(*leaf)->crossings(ray, hl);
     for (const Hit &h : hl) all.push_back({h.t, leaf, h, false});
   });
   std::sort(all.begin(), all.end(), [](const SceneHit &a, const SceneHit &b) { return a.t < b.t; });
@@ -61,7 +61,7 @@ bool CompactSphereNode::inside(Vec3 p) const {
   // The boxes containing p are those a zero-length segment at p meets.
   bool in = false;
   set_.forCandidates(Ray{p, {1, 0, 0}}, 0, 0, [&](uint32_t id) {
-    if (!in) in = leaves_[id]->shape->inside(p);
+    if (!in) in = LeafShape(*leaves_[id])->inside(p);
   });
   return in;
 }

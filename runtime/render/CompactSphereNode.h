@@ -1,12 +1,13 @@
 // The top-level untransformed, opaque spheres of a scene gathered into one
-// item of the top-level BVH (a SphereSet with its own 4-wide tree), so a
-// scene of 10^6 spheres costs per sphere its Leaf and SphereShape plus about
-// 60 bytes of records and tree, and rays go through 4-wide SIMD nodes.
+// item of the top-level BVH (a SphereSet with its own wide tree), so a scene
+// of 10^6 spheres costs per sphere its Leaf plus about 60 bytes of records and
+// tree, and rays go through SIMD nodes.
 //
 // Only spheres whose hits need nothing but the nearest crossing qualify: no
 // transform, opaque, casting shadows, outside any CSG. Each keeps its own Leaf
 // (in SceneGeometry::leaves(), with its id), so shading and every consumer of
-// SceneHit see them exactly as they see any other leaf.
+// SceneHit see them as they see any other leaf; the Leaf has no Shape, which
+// LeafShape makes from the object when a hit needs it.
 #pragma once
 
 #include "runtime/accel/SphereSet.h"

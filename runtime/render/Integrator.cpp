@@ -131,6 +131,7 @@ template <unsigned F>
 Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double weight, Medium medium,
                         Context &ctx) const {
   const Leaf &leaf = *hit.leaf;
+  const LeafShape shape(leaf);
   const Leaf &owner = *leaf.shading;
   const Object &surfaceObject = *owner.object;
   const Material &m = owner.material;
@@ -139,11 +140,11 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
   Vec3 p = ray.at(hit.t);
   // Onto the surface: textures evaluated on a face lying on a cell boundary
   // (a checker on the floor z = 0) must not see the rounding noise of o + t d.
-  Vec3 pObject = leaf.shape->onSurface(leaf.identity ? p : leaf.toObject(ray).at(hit.t), hit.hit);
+  Vec3 pObject = shape->onSurface(leaf.identity ? p : leaf.toObject(ray).at(hit.t), hit.hit);
   if (leaf.identity) p = pObject;
   // (u, v) are read by the owner's textures and bumps, on this leaf's surface.
   const bool coords = owner.readsSurfaceCoords;
-  SurfacePoint sp = coords ? leaf.shape->surface(pObject, hit.hit) : leaf.shape->surfaceNormal(pObject, hit.hit);
+  SurfacePoint sp = coords ? shape->surface(pObject, hit.hit) : shape->surfaceNormal(pObject, hit.hit);
   Vec3 n = normalize(leaf.identity ? sp.normal : leaf.worldFromObject.normal(sp.normal));
   if (hit.flip) n = -n;
   if (!isFinite(n) || dot(n, n) == 0) n = -ray.dir;
@@ -184,7 +185,7 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
   auto surfaceTangents = [&](Vec3 &du, Vec3 &dv) {
     du = baseDu;
     dv = baseDv;
-    bool have = rebased ? baseTangents : leaf.shape->tangents(pObject, hit.hit, du, dv);
+    bool have = rebased ? baseTangents : shape->tangents(pObject, hit.hit, du, dv);
     if (have && &owner != &leaf) {
       du = owner.worldFromObject.backward.vector(leaf.worldFromObject.forward.vector(du));
       dv = owner.worldFromObject.backward.vector(leaf.worldFromObject.forward.vector(dv));
@@ -311,7 +312,7 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
     Vec3 dirT;
     // A surface without volume (triangle, plane, open cylinder) is a thin sheet:
     // light passes straight through it and stays in the medium it was in.
-    bool thin = !leaf.shape->isSolid();
+    bool thin = !shape->isSolid();
     bool transmits = thin ? (dirT = ray.dir, true) : refract(ray.dir, ns, n1 / n2, dirT);
     if (wt > kCutoff && transmits) {
       Medium next = thin ? medium : entering ? Medium{m.absorptivity, true} : Medium{};

@@ -400,16 +400,13 @@ void SceneGeometry::addTopLevel(const Object &o, const Warn &warn) {
     return;
   }
   if (compactSpheres_ && CompactSphereNode::eligible(o)) {
-    // Into the compact set: a Leaf of its own, no tree node of its own.
-    std::string why;
-    if (std::unique_ptr<Shape> shape = makeShape(o, why)) {
-      Leaf *leaf = &leafStore_.emplace_back(o);
-      leaf->id = uint32_t(leaves_.size());
-      leaf->shape = std::move(shape);
-      compactSpheres_->add(*leaf);
-      leaves_.push_back(leaf);
-      return;
-    }
+    // Into the compact set: a Leaf of its own, without a Shape (LeafShape
+    // makes it when a hit is shaded) or a tree node of its own.
+    Leaf *leaf = &leafStore_.emplace_back(o);
+    leaf->id = uint32_t(leaves_.size());
+    compactSpheres_->add(*leaf);
+    leaves_.push_back(leaf);
+    return;
   }
   GeoNode *n = buildNode(o, warn);
   if (!n) return;

@@ -11,11 +11,13 @@
 #include "runtime/accel/Bvh.h"
 #include "runtime/render/SceneHit.h"
 #include "runtime/scene/Scene.h"
+#include "runtime/shapes/SphereShape.h"
 
 #include <cstddef>
 #include <deque>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,7 +32,7 @@ struct Leaf {
   Leaf(const Leaf &) = delete;
   Leaf &operator=(const Leaf &) = delete;
 
-  std::unique_ptr<Shape> shape;
+  std::unique_ptr<Shape> shape;     // null for a sphere of the compact set: see LeafShape
   const Object *object = nullptr;   // geometry and, unless `shading` says otherwise, its surface
   const Leaf *shading = this;       // whose material, textures and bumps apply: itself, or
                                     // for the second operand of an extraction, the first
@@ -49,6 +51,26 @@ struct Leaf {
     if (identity) return world;
     return {worldFromObject.backward.point(world.origin), worldFromObject.backward.vector(world.dir)};
   }
+};
+
+// The shape of a leaf, for whatever reads a hit's geometry (shading, CSG
+// queries of the set). A sphere of the compact sphere set keeps no Shape of its
+// own (64 heap bytes each, for 10^6 spheres): its SphereShape is made here, on
+// the stack, from its object's centre and radius, the very shape makeShape()
+// gives such an object (CompactSphereNode::eligible checked those).
+class LeafShape {
+public:
+  explicit LeafShape(const Leaf &leaf) : shape_(leaf.shape.get()) {
+    if (!shape_) shape_ = &sphere_.emplace(leaf.object->points[0], leaf.object->scalars[0]);
+  }
+  LeafShape(const LeafShape &) = delete;
+  LeafShape &operator=(const LeafShape &) = delete;
+  const Shape *operator->() const { return shape_; }
+  const Shape &operator*() const { return *shape_; }
+
+private:
+  std::optional<SphereShape> sphere_;
+  const Shape *shape_;
 };
 
 // A node of the object tree: a leaf, a group (composite operand) or a CSG operation.

@@ -43,7 +43,7 @@ Brute bruteForce(const SceneGeometry &g, const Ray &ray, double tMin, double tMa
   b.t = tMax;
   for (const auto &leaf : g.leaves()) {
     Hit h;
-    if (leaf->shape->intersect(leaf->toObject(ray), tMin, b.t, h)) {
+    if (LeafShape(*leaf)->intersect(leaf->toObject(ray), tMin, b.t, h)) {
       b.t = h.t;
       b.leaf = leaf;
       b.hit = true;

@@ -32,7 +32,7 @@ const Leaf *bruteForceNearest(const SceneGeometry &g, const Ray &ray, double tMa
   const Leaf *bestLeaf = nullptr;
   for (const auto &leaf : g.leaves()) {
     Hit lh;
-    if (leaf->shape->intersect(leaf->toObject(ray), 0, best, lh)) {
+    if (LeafShape(*leaf)->intersect(leaf->toObject(ray), 0, best, lh)) {
       best = lh.t;
       bestLeaf = leaf;
     }

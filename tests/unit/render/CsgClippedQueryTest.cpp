@@ -58,7 +58,7 @@ struct Reference {
     default: {
       const Leaf &leaf = *leaves[next++];
       IntervalList iv;
-      leaf.shape->intervals(leaf.toObject(ray), iv);
+      LeafShape(leaf)->intervals(leaf.toObject(ray), iv);
       for (const Interval &i : iv) out.push_back({{i.enter.t, &leaf, i.enter, false}, {i.leave.t, &leaf, i.leave, false}});
       return out;
     }
