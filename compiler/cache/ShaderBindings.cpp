@@ -33,8 +33,8 @@ template <class F> void fieldsOf(Object &o, F &&field) {
   for (BumpsLayer &l : o.bumps) field(l.function.userFunction);
 }
 
-// Every object, depth first.
-template <class F> void eachObject(std::vector<Object> &objects, F &&visit) {
+// Every object, depth first (the scene's list, or an object's children).
+template <class Objects, class F> void eachObject(Objects &objects, F &&visit) {
   for (Object &o : objects) {
     visit(o);
     eachObject(o.children, visit);

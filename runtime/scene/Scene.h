@@ -10,6 +10,7 @@
 
 #include "runtime/math/Transform.h"
 #include "runtime/math/Vec3.h"
+#include "runtime/scene/HeapVector.h"
 #include "runtime/scene/InlineVector.h"
 #include "runtime/scene/SharedValue.h"
 
@@ -224,7 +225,7 @@ struct Object {
   InlineVector<double, 2> scalars;
   OutOfLine<Sweep> sweep;                // prism, sor, text
 
-  std::vector<Object> children;          // composite items; CSG: exactly two
+  HeapVector<Object> children;           // composite items; CSG: exactly two
 
   // Resolved modifiers (with hasMaterial, localBase, shadows and sturm above).
   // Out of line (SharedValue.h): most objects of a large scene carry the
@@ -232,7 +233,7 @@ struct Object {
   SharedValue<Transform> worldFromObject;   // composed with every enclosing transform
   SharedValue<Material> material;
   TextureLayers textures;                // empty: white
-  std::vector<BumpsLayer> bumps;
+  HeapVector<BumpsLayer> bumps;
   // Compiled shading (ShaderABI.h), assigned by the code generator; -1: the
   // runtime's generic evaluation of `textures` / `bumps`.
   int32_t textureShader = -1, bumpsShader = -1;

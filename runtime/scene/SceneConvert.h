@@ -79,7 +79,7 @@ private:
     Transform world;                                    // the parent's worldFromObject
     const SharedValue<Material> *material = nullptr;    // null: none set above
     const TextureLayers *textures = nullptr;   // in the parent's object space
-    const std::vector<BumpsLayer> *bumps = nullptr;
+    const HeapVector<BumpsLayer> *bumps = nullptr;
     std::optional<LocalBase> localBase;
     std::optional<bool> shadows, sturm;
   };

@@ -3,6 +3,7 @@
 // by copies, copied on the first change).
 #include "TestSupport.h"
 #include "runtime/math/Vec3.h"
+#include "runtime/scene/HeapVector.h"
 #include "runtime/scene/InlineVector.h"
 #include "runtime/scene/Scene.h"
 #include "runtime/scene/SceneBuilder.h"
@@ -191,11 +192,51 @@ TEST(OutOfLine, DefaultIsNullAndCopiesShareUntilOneEdits) {
   EXPECT_EQ(b.sweep->text, "xyz");
 }
 
+// HeapVector: 8 bytes and no block while empty; copies are deep; clearing or
+// emptying gives the block back; an empty one reads as a shared empty vector.
+TEST(HeapVector, EmptyCostsAPointerAndCopiesAreDeep) {
+  static_assert(sizeof(HeapVector<Object>) == 8, "one pointer");
+  HeapVector<int> v;
+  EXPECT_TRUE(v.empty());
+  EXPECT_EQ(v.begin(), nullptr);
+  EXPECT_EQ(v.begin(), v.end());
+  EXPECT_TRUE(v.get().empty());
+  EXPECT_EQ(&v.get(), &HeapVector<int>().get());   // the shared empty vector
+  v.push_back(1);
+  v.emplace_back(2);
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[1], 2);
+  HeapVector<int> copy = v;
+  copy[0] = 7;
+  EXPECT_EQ(v[0], 1);   // deep
+  EXPECT_FALSE(copy == v);
+  copy[0] = 1;
+  EXPECT_TRUE(copy == v);
+  const std::vector<int> &asVector = v;   // readers taking a vector
+  EXPECT_EQ(asVector, (std::vector<int>{1, 2}));
+  v = {};
+  EXPECT_EQ(v.begin(), nullptr);
+  v = std::vector<int>{};
+  EXPECT_EQ(v.begin(), nullptr);
+  copy.clear();
+  EXPECT_EQ(copy.begin(), nullptr);
+  HeapVector<int> emptied = {3};
+  emptied.reserve(0);
+  EXPECT_EQ(emptied.size(), 1u);
+  HeapVector<int> moved = std::move(emptied);
+  EXPECT_EQ(moved.back(), 3);
+  HeapVector<int> none;
+  none.reserve(0);
+  none.shrink_to_fit();
+  EXPECT_EQ(none.begin(), nullptr);
+}
+
 // What a loop's sphere costs in the scene, built as a script builds it (a
 // texture_solid of its own colour and a material that repeats): its record,
 // with its centre, radius and solid layer inside, and nothing on the heap.
-// 208 bytes today; 648 before the records were packed. The bound leaves room
-// for the allocator, not for a heap block of 32 bytes or more.
+// 176 bytes today (208 while children and bumps were std::vectors; 648 before
+// the records were packed). The bound leaves room for the allocator, not for
+// a heap block of 32 bytes or more.
 TEST(SceneRecords, ALoopsSphereCostsItsRecordAndOneSolidLayer) {
   const int n = 20000;
   size_t before = mallinfo2().uordblks + mallinfo2().hblkhd;
@@ -224,13 +265,16 @@ TEST(SceneRecords, ALoopsSphereCostsItsRecordAndOneSolidLayer) {
     EXPECT_TRUE(o.textures[0].pattern.empty());
     EXPECT_TRUE(o.sweep.empty());
     EXPECT_EQ(o.points.data(), static_cast<const void *>(&o.points));
+    // No children and no bumps: no block for either (HeapVector).
+    EXPECT_EQ(o.children.begin(), nullptr);
+    EXPECT_EQ(o.bumps.begin(), nullptr);
   }
   // The objects' vector grows by doubling: its unused tail is not a sphere's.
   double slack = double(s.objects.capacity() - s.objects.size()) * sizeof(Object);
   double perSphere = (double(after - before) - slack) / n;
   std::printf("[records] %d spheres: %.1f bytes a sphere (record %zu, layer %zu)\n", n, perSphere, sizeof(Object),
               sizeof(TextureLayer));
-  EXPECT_LE(perSphere, 236.0);
+  EXPECT_LE(perSphere, 200.0);
 }
 
 // A solid layer read back from the binary form has no pattern; a checker's
