@@ -193,7 +193,7 @@ private:
 // times the bytes left (a scene of 10^5 objects is not moved twice while it
 // grows); a count beyond that grows item by item, so that damaged data never
 // allocates more than a few times its own size.
-// V: a std::vector or an InlineVector (the scene records' small lists).
+// V: a std::vector, an InlineVector or a HeapVector (the scene records' lists).
 template <class A, class V, class F> void list(A &a, V &v, F &&each) {
   using T = typename V::value_type;
   uint32_t n = static_cast<uint32_t>(v.size());
