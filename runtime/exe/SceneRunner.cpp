@@ -45,7 +45,9 @@ bool decodeStaticScene(const ImgCompiledScene &compiled, Scene &scene, std::stri
 #ifdef IMAGIN_HAVE_SCENE_SERIALIZE
   std::string_view data(reinterpret_cast<const char *>(compiled.static_scene),
                         static_cast<size_t>(compiled.static_scene_size));
-  return deserializeScene(data, scene, error);
+  // The bytes are the executable's own read-only data: their pages go back
+  // as they are decoded (a third of the 10^6-sphere field's peak).
+  return deserializeScene(data, scene, error, ReadBytes::DropPages);
 #else
   error = "this runtime was built without scene deserialization";
   return false;

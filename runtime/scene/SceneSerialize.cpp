@@ -8,6 +8,7 @@
 #include "runtime/scene/SceneSerialize.h"
 
 #include "runtime/math/Fingerprint.h"
+#include "runtime/platform/FilePages.h"
 
 #include <cstring>
 #include <optional>
@@ -179,11 +180,23 @@ public:
     }
     return true;
   }
-  void leave() { --depth_; }
+  // At the end of each object: the pages read so far go back to the system
+  // once dropPages() was asked for and 4 MiB more have been read.
+  void leave() {
+    --depth_;
+    if (dropping_ && pos_ - dropped_ >= kDropStep) {
+      dropFilePages(in_.data() + dropped_, pos_ - dropped_);
+      dropped_ = pos_;
+    }
+  }
+  void dropPages() { dropping_ = true; }
 
 private:
+  static constexpr size_t kDropStep = size_t(4) << 20;
   std::string_view in_;
   size_t pos_ = 0;
+  bool dropping_ = false;
+  size_t dropped_ = 0;   // pages below it (whole ones) were given back
   SharedValueInterner<Transform> transforms_;
   SharedValueInterner<Material> materials_;
   int depth_ = 0;
@@ -495,12 +508,13 @@ std::string fingerprintScene(const Scene &scene) {
   return d.print.hex();
 }
 
-bool deserializeScene(std::string_view data, Scene &scene, std::string &error) {
+bool deserializeScene(std::string_view data, Scene &scene, std::string &error, ReadBytes read) {
   if (data.size() < 8 || std::memcmp(data.data(), kMagic, 4) != 0) {
     error = "not a serialized scene";
     return false;
   }
   Reader r(data.substr(4));
+  if (read == ReadBytes::DropPages && isReadOnlyFileMapping(data.data(), data.size())) r.dropPages();
   uint32_t version;
   r.u32(version);
   if (version != kSceneFormatVersion) {

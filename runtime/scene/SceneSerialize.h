@@ -22,6 +22,18 @@ std::string serializeScene(const Scene &scene);
 // The fingerprint (runtime/math/Fingerprint.h, 32 hex digits) of exactly
 // what serializeScene writes, without building the bytes.
 std::string fingerprintScene(const Scene &scene);
-bool deserializeScene(std::string_view data, Scene &scene, std::string &error);
+
+// What deserializeScene may do with the bytes behind it as it reads.
+enum class ReadBytes {
+  Keep,
+  // Give their pages back to the system every few megabytes
+  // (runtime/platform/FilePages.h): for the render executable's embedded
+  // scene, whose pages would otherwise stay resident beside the objects
+  // decoded from them. Honoured only where the bytes lie in a read-only
+  // file mapping, so that nothing is lost (elsewhere: Keep).
+  DropPages,
+};
+
+bool deserializeScene(std::string_view data, Scene &scene, std::string &error, ReadBytes read = ReadBytes::Keep);
 
 } // namespace imagin

@@ -4,12 +4,17 @@
 #include "runtime/scene/SceneBuilder.h"
 #include "runtime/scene/SceneDump.h"
 #include "runtime/scene/SceneSerialize.h"
+#include "tests/unit/platform/ResidentKb.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <sstream>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 namespace {
 
@@ -303,3 +308,65 @@ TEST(SceneSerialize, ARepeatBeforeAnyMaterialIsRejected) {
 }
 
 } // namespace
+
+namespace {
+
+// `bytes` in a fresh read-only private mapping of a temporary file.
+struct ReadOnlyCopy {
+  explicit ReadOnlyCopy(const std::string &bytes) : size(bytes.size()) {
+    char name[] = "/tmp/imagin_scene_XXXXXX";
+    int fd = mkstemp(name);
+    EXPECT_GE(fd, 0);
+    unlink(name);
+    EXPECT_EQ(write(fd, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
+    data = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+    EXPECT_NE(data, MAP_FAILED);
+    close(fd);
+  }
+  ~ReadOnlyCopy() { munmap(data, size); }
+  std::string_view view() const { return {static_cast<const char *>(data), size}; }
+  size_t size;
+  void *data;
+};
+
+// Big enough that the reader gives pages back several times (every 4 MiB).
+Scene manySpheres(int n) {
+  Scene s;
+  for (int i = 0; i < n; ++i) {
+    Object o = sphereAt(i);
+    o.worldFromObject = Transform::translate({0, double(i % 7), 0});
+    s.objects.push_back(o);
+  }
+  return s;
+}
+
+} // namespace
+
+// Reading the executable's embedded scene gives its pages back as it goes;
+// what comes back is the scene written, bit for bit.
+TEST(SceneSerialize, DroppingReadPagesOfAFileMappingKeepsTheSceneExact) {
+  const std::string bytes = serializeScene(manySpheres(60000));
+  ASSERT_GT(bytes.size(), size_t(12) << 20);
+  ReadOnlyCopy file(bytes);
+  Scene back;
+  std::string error;
+  ASSERT_TRUE(deserializeScene(file.view(), back, error, ReadBytes::DropPages)) << error;
+  // At most the last 4 MiB read (and a page either side) stayed resident.
+  const long kb = test::residentKb(file.data);
+  EXPECT_GE(kb, 0);
+  EXPECT_LE(kb, 4 * 1024 + 8);
+  EXPECT_EQ(serializeScene(back), bytes);
+  EXPECT_EQ(file.view(), bytes);   // the dropped pages read back from the file
+}
+
+// Bytes on the heap are not a file mapping: asking to drop them is ignored,
+// and they are read again intact.
+TEST(SceneSerialize, DroppingIsIgnoredForBytesOutsideAFileMapping) {
+  const std::string bytes = serializeScene(manySpheres(60000));
+  for (int pass = 0; pass < 2; ++pass) {
+    Scene back;
+    std::string error;
+    ASSERT_TRUE(deserializeScene(bytes, back, error, ReadBytes::DropPages)) << error;
+    EXPECT_EQ(serializeScene(back), bytes) << pass;
+  }
+}
