@@ -41,8 +41,8 @@ unsigned tracerFeaturesOf(const Scene &scene, const SceneGeometry &geometry) {
     // The material and bumps that shade this leaf (an extraction's second
     // operand takes the first operand's).
     const Leaf &owner = *leaf->shading;
-    if (maxComponent(owner.material.reflection) > 0) f |= kTraceReflection;
-    if (maxComponent(owner.material.transparency) > 0) f |= kTraceTransparency;
+    if (maxComponent(owner.material().reflection) > 0) f |= kTraceReflection;
+    if (maxComponent(owner.material().transparency) > 0) f |= kTraceTransparency;
     if (!owner.object->bumps.empty() || owner.object->bumpsShader >= 0) f |= kTraceBumps;
   }
   return f;
@@ -134,7 +134,7 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
   const LeafShape shape(leaf);
   const Leaf &owner = *leaf.shading;
   const Object &surfaceObject = *owner.object;
-  const Material &m = owner.material;
+  const Material &m = owner.material();
 
   // Geometry at the hit.
   Vec3 p = ray.at(hit.t);
@@ -145,13 +145,13 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
   // (u, v) are read by the owner's textures and bumps, on this leaf's surface.
   const bool coords = owner.readsSurfaceCoords;
   SurfacePoint sp = coords ? shape->surface(pObject, hit.hit) : shape->surfaceNormal(pObject, hit.hit);
-  Vec3 n = normalize(leaf.identity ? sp.normal : leaf.worldFromObject.normal(sp.normal));
+  Vec3 n = normalize(leaf.identity ? sp.normal : leaf.worldFromObject().normal(sp.normal));
   if (hit.flip) n = -n;
   if (!isFinite(n) || dot(n, n) == 0) n = -ray.dir;
   bool entering = dot(n, ray.dir) < 0;   // n is the outward normal of the solid
 
   ImgHit ih{};
-  Vec3 pOwner = &owner == &leaf ? pObject : owner.worldFromObject.backward.point(p);
+  Vec3 pOwner = &owner == &leaf ? pObject : owner.worldFromObject().backward.point(p);
   for (int i = 0; i < 3; ++i) {
     ih.world[i] = p[i];
     ih.object[i] = pOwner[i];
@@ -187,8 +187,8 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
     dv = baseDv;
     bool have = rebased ? baseTangents : shape->tangents(pObject, hit.hit, du, dv);
     if (have && &owner != &leaf) {
-      du = owner.worldFromObject.backward.vector(leaf.worldFromObject.forward.vector(du));
-      dv = owner.worldFromObject.backward.vector(leaf.worldFromObject.forward.vector(dv));
+      du = owner.worldFromObject().backward.vector(leaf.worldFromObject().forward.vector(du));
+      dv = owner.worldFromObject().backward.vector(leaf.worldFromObject().forward.vector(dv));
     }
     return have;
   };
@@ -211,7 +211,7 @@ Color Integrator::shade(const Ray &ray, const SceneHit &hit, int depth, double w
   } else if (!surfaceObject.bumps.empty()) {
     Vec3 du, dv;
     bool haveTangents = surfaceTangents(du, dv);
-    shadingN = applyGenericBumps(surfaceObject.bumps, ih, owner.worldFromObject, haveTangents ? &du : nullptr,
+    shadingN = applyGenericBumps(surfaceObject.bumps, ih, owner.worldFromObject(), haveTangents ? &du : nullptr,
                                  haveTangents ? &dv : nullptr, shaders);
   }
   if (!isFinite(shadingN) || dot(shadingN, shadingN) == 0) shadingN = n;

@@ -24,9 +24,7 @@ bool readsSurfaceCoordinates(const Object &o) {
 } // namespace
 
 Leaf::Leaf(const Object &o)
-    : object(&o), worldFromObject(o.worldFromObject),
-      material(o.hasMaterial ? o.material.get() : SharedValue<Material>::defaultValue()),
-      identity(o.worldFromObject->isIdentity()), castsShadows(o.shadows),
+    : object(&o), identity(o.worldFromObject->isIdentity()), castsShadows(o.shadows),
       readsSurfaceCoords(readsSurfaceCoordinates(o)) {}
 
 // The default clipped query: the full list, filtered.
@@ -139,7 +137,7 @@ public:
     for (const Hit &h : hl) out.push_back({h.t, leaf_, h, false});
   }
   bool inside(Vec3 p) const override {
-    return leaf_->shape->inside(leaf_->identity ? p : leaf_->worldFromObject.backward.point(p));
+    return leaf_->shape->inside(leaf_->identity ? p : leaf_->worldFromObject().backward.point(p));
   }
   const Leaf *leaf() const { return leaf_; }
 
@@ -386,9 +384,9 @@ GeoNode *SceneGeometry::buildNode(const Object &o, const Warn &warn) {
   Bounds3 objectBounds = shape->bounds();
   leaf->shape = std::move(shape);
   auto node = std::make_unique<LeafNode>(leaf);
-  node->bounds = leaf->identity ? objectBounds : transformBounds(leaf->worldFromObject.forward, objectBounds);
-  node->absorbing = maxComponent(leaf->material.transparency) > 0 && leaf->material.absorptivity > 0;
-  node->opaque = leaf->castsShadows && !(maxComponent(leaf->material.transparency) > 0);
+  node->bounds = leaf->identity ? objectBounds : transformBounds(leaf->worldFromObject().forward, objectBounds);
+  node->absorbing = maxComponent(leaf->material().transparency) > 0 && leaf->material().absorptivity > 0;
+  node->opaque = leaf->castsShadows && !(maxComponent(leaf->material().transparency) > 0);
   leaves_.push_back(leaf);
   nodes_.push_back(std::move(node));
   return nodes_.back().get();
@@ -577,7 +575,7 @@ Color SceneGeometry::nodeTransmittance(const GeoNode &node, const Ray &ray, doub
   Color t{1, 1, 1};
   for (const SceneHit &h : list) {
     if (!(h.t > tMin && h.t < tMax) || !h.leaf->castsShadows) continue;
-    const Color &kt = h.leaf->shading->material.transparency;
+    const Color &kt = h.leaf->shading->material().transparency;
     if (maxComponent(kt) <= 0) return {0, 0, 0};
     t *= kt;
   }
@@ -590,7 +588,7 @@ Color SceneGeometry::nodeTransmittance(const GeoNode &node, const Ray &ray, doub
       const Leaf *l = s.enter.leaf ? s.enter.leaf : s.leave.leaf;
       if (!l || !l->castsShadows) continue;
       double a = maxNum(s.enter.t, tMin), b = minNum(s.leave.t, tMax);
-      double k = l->shading->material.absorptivity;
+      double k = l->shading->material().absorptivity;
       if (b > a && k > 0) t *= std::exp(-k * (b - a) * dirLength);
     }
   }

@@ -33,25 +33,35 @@ struct Leaf {
   Leaf &operator=(const Leaf &) = delete;
 
   std::unique_ptr<Shape> shape;     // null for a sphere of the compact set: see LeafShape
-  const Object *object = nullptr;   // geometry and, unless `shading` says otherwise, its surface
+  const Object *object = nullptr;   // geometry, transform, material and, unless `shading`
+                                    // says otherwise, its surface
   const Leaf *shading = this;       // whose material, textures and bumps apply: itself, or
                                     // for the second operand of an extraction, the first
                                     // leaf of the first operand
-  const Transform &worldFromObject;
-  const Material &material;         // resolved (the default material when none was given)
+  uint32_t id = 0;                  // render order, ImgHit::object_id
   bool identity = true;
   bool castsShadows = true;
   // Whether shading this leaf's surface reads the surface coordinates (u, v)
   // or the tangents: a surface texture, a bitmap, or any bumps. Without them
   // a hit skips the trigonometry of (u, v) (Shape::surfaceNormal).
   bool readsSurfaceCoords = true;
-  uint32_t id = 0;                  // render order, ImgHit::object_id
+
+  // Read through the object rather than kept here: a leaf is 32 bytes, not
+  // 48 (one per sphere of a 10^6-sphere field).
+  const Transform &worldFromObject() const { return object->worldFromObject.get(); }
+  // Resolved: the default material when the object names none.
+  const Material &material() const {
+    return object->hasMaterial ? object->material.get() : SharedValue<Material>::defaultValue();
+  }
 
   Ray toObject(const Ray &world) const {
     if (identity) return world;
-    return {worldFromObject.backward.point(world.origin), worldFromObject.backward.vector(world.dir)};
+    const Transform &t = worldFromObject();
+    return {t.backward.point(world.origin), t.backward.vector(world.dir)};
   }
 };
+
+static_assert(sizeof(Leaf) <= 32, "a leaf per sphere of the compact set: keep it small");
 
 // The shape of a leaf, for whatever reads a hit's geometry (shading, CSG
 // queries of the set). A sphere of the compact sphere set keeps no Shape of its

@@ -268,7 +268,7 @@ ShadowCount shadowAcne(const Scene &scene, int width, int height, Vec3 toLight) 
       Vec3 p = ray.at(hit.t);
       Vec3 pObject = leaf.identity ? p : leaf.toObject(ray).at(hit.t);
       SurfacePoint sp = leaf.shape->surface(pObject, hit.hit);
-      Vec3 n = normalize(leaf.identity ? sp.normal : leaf.worldFromObject.normal(sp.normal));
+      Vec3 n = normalize(leaf.identity ? sp.normal : leaf.worldFromObject().normal(sp.normal));
       if (hit.flip) n = -n;
       Vec3 facing = dot(n, ray.dir) < 0 ? n : -n;
       if (dot(facing, toLight) <= 0) continue;   // not lit

@@ -18,8 +18,8 @@ namespace {
 
 Vec3 normalAt(const Ray &ray, const SceneHit &h) {
   Vec3 p = ray.at(h.t);
-  Vec3 po = h.leaf->identity ? p : h.leaf->worldFromObject.backward.point(p);
-  Vec3 n = normalize(h.leaf->worldFromObject.normal(LeafShape(*h.leaf)->surface(po, h.hit).normal));
+  Vec3 po = h.leaf->identity ? p : h.leaf->worldFromObject().backward.point(p);
+  Vec3 n = normalize(h.leaf->worldFromObject().normal(LeafShape(*h.leaf)->surface(po, h.hit).normal));
   return h.flip ? -n : n;
 }
 
