@@ -26,10 +26,9 @@ void SphereSet::build(Traversal traversal) {
   CompactBvh binary;
   binary.build(n, [&](uint32_t i) {
     const Record &s = records_[i];
-    Vec3 c{s.cx, s.cy, s.cz}, r{radii_[i], radii_[i], radii_[i]};
+    Vec3 c{s.cx, s.cy, s.cz}, r{s.r, s.r, s.r};
     return Bounds3{c - r, c + r};
   }, kMaxLeafSpheres, kNodeCost);
-  std::vector<double>().swap(radii_);
   // Records in leaf order: a leaf's spheres are adjacent in memory. Permuted
   // in place, cycle by cycle (slot i takes the record at order[i]): no second
   // copy of the records, whose fresh pages cost more than the moves at 10^6.

@@ -1,5 +1,5 @@
 // Many untransformed spheres in one flat structure: 32 bytes of geometry
-// (center, squared radius) and a 4-byte payload per sphere, stored in the
+// (center, radius) and a 4-byte payload per sphere, stored in the
 // order of their BVH's leaves, instead of a heap object, a tree node and a
 // pointer per sphere. The tree is the binary SAH tree of CompactBvh collapsed
 // into a wide one (float SIMD slab tests, conservative: see WideBvh.h): 8-wide
@@ -28,17 +28,16 @@ struct TraversalCounts {
 class SphereSet {
 public:
   struct Record {
-    double cx, cy, cz, r2;
+    double cx, cy, cz, r;   // the radius, not its square: the build's boxes need it,
+                            // and r * r is the very r2 SphereShape computes
   };
 
   void reserve(size_t n) {
     records_.reserve(n);
     payload_.reserve(n);
-    radii_.reserve(n);
   }
   void add(Vec3 center, double radius, uint32_t payload) {
-    records_.push_back({center.x, center.y, center.z, radius * radius});
-    radii_.push_back(radius);
+    records_.push_back({center.x, center.y, center.z, radius});
     payload_.push_back(payload);
   }
   // Which traversal build() prepares: Auto picks AVX2 where the CPU allows
@@ -96,13 +95,14 @@ public:
     Vec3 oc = ray.origin - Vec3{s.cx, s.cy, s.cz};
     double b = dot(oc, ray.dir);
     double oc2 = dot(oc, oc);
-    double h = b * b - a * (oc2 - s.r2);
-    if (h < -0x1p-40 * (a * (oc2 + s.r2))) return false;
+    const double r2 = s.r * s.r;
+    double h = b * b - a * (oc2 - r2);
+    if (h < -0x1p-40 * (a * (oc2 + r2))) return false;
     Vec3 l = oc - ray.dir * (b / a);
-    double disc = a * (s.r2 - dot(l, l));
+    double disc = a * (r2 - dot(l, l));
     if (!(disc > 0)) return false;
     double q = -(b + std::copysign(std::sqrt(disc), b));
-    double c = oc2 - s.r2;
+    double c = oc2 - r2;
     if (q == 0) return false;
     double t0 = q / a, t1 = c / q;
     if (t0 > t1) std::swap(t0, t1);
@@ -119,7 +119,6 @@ private:
                    TraversalCounts *counts) const;
 
   std::vector<Record> records_;
-  std::vector<double> radii_;   // only until build()
   std::vector<uint32_t> payload_;
   WideBvh bvh_;
   WideBvh8 bvh8_;

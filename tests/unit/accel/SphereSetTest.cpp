@@ -252,7 +252,7 @@ TEST(SphereSet, DivisionFreeRejectionKeepsEveryHit) {
     Vec3 side = normalize(cross(toC, Vec3{u(rng), u(rng), u(rng)}));
     Vec3 target = c + side * (r * (1 + (pick(rng) - 0.5) * 1e-9));
     Ray ray{o, (target - o) * (0.5 + pick(rng) * 3)};
-    SphereSet::Record rec{c.x, c.y, c.z, r * r};
+    SphereSet::Record rec{c.x, c.y, c.z, r};
     double a = dot(ray.dir, ray.dir), t = 0;
     bool got = SphereSet::crossing(rec, ray, a, 0, INFINITY, t);
     Hit h;
