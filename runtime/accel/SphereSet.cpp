@@ -78,7 +78,7 @@ template <class Walk> void withBoxTest(const WideRay &r, Walk &&walk) {
 } // namespace
 
 template <bool kCount>
-bool SphereSet::nearestWith(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t,
+bool SphereSet::nearestWith(const Ray &ray, double tMin, double tMax, uint32_t &slot, double &t,
                             TraversalCounts *counts) const {
   const double a = dot(ray.dir, ray.dir);
   if (!(a > 0)) return false;
@@ -89,20 +89,15 @@ bool SphereSet::nearestWith(const Ray &ray, double tMin, double tMax, uint32_t &
       double th;
       if (crossing(records_[i], ray, a, tMin, tMax, th)) {
         tMax = t = th;
-        payload = payload_[i];
+        slot = uint32_t(i);
         found = true;
       }
     }
     return found;
   }
   if (usesAvx2()) {
-    uint32_t slot;
-    bool hit;
-    if constexpr (kCount) hit = avx2::sphereNearestCounted(bvh8_, records_.data(), ray, a, tMin, tMax, slot, t, *counts);
-    else hit = avx2::sphereNearest(bvh8_, records_.data(), ray, a, tMin, tMax, slot, t);
-    if (!hit) return false;
-    payload = payload_[slot];
-    return true;
+    if constexpr (kCount) return avx2::sphereNearestCounted(bvh8_, records_.data(), ray, a, tMin, tMax, slot, t, *counts);
+    else return avx2::sphereNearest(bvh8_, records_.data(), ray, a, tMin, tMax, slot, t);
   }
   if (bvh_.empty()) return false;
   bool found = false;
@@ -121,7 +116,7 @@ bool SphereSet::nearestWith(const Ray &ray, double tMin, double tMax, uint32_t &
         double th;
         if (crossing(records[i], ray, a, tMin, tFar, th)) {
           tFar = th;
-          payload = payload_[i];
+          slot = i;
           found = true;
         }
       }
@@ -133,12 +128,22 @@ bool SphereSet::nearestWith(const Ray &ray, double tMin, double tMax, uint32_t &
 }
 
 bool SphereSet::nearest(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t) const {
-  return nearestWith<false>(ray, tMin, tMax, payload, t, nullptr);
+  uint32_t slot;
+  if (!nearestWith<false>(ray, tMin, tMax, slot, t, nullptr)) return false;
+  payload = payload_[slot];
+  return true;
+}
+
+bool SphereSet::nearestSlot(const Ray &ray, double tMin, double tMax, uint32_t &slot, double &t) const {
+  return nearestWith<false>(ray, tMin, tMax, slot, t, nullptr);
 }
 
 bool SphereSet::nearestCounted(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t,
                                TraversalCounts &counts) const {
-  return nearestWith<true>(ray, tMin, tMax, payload, t, &counts);
+  uint32_t slot;
+  if (!nearestWith<true>(ray, tMin, tMax, slot, t, &counts)) return false;
+  payload = payload_[slot];
+  return true;
 }
 
 bool SphereSet::any(const Ray &ray, double tMin, double tMax) const {

@@ -15,25 +15,48 @@ bool CompactSphereNode::eligible(const Object &o) {
   return !o.hasMaterial || !(maxComponent(o.material->transparency) > 0);
 }
 
-void CompactSphereNode::add(const Leaf &leaf) {
-  set_.add(leaf.object->points[0], leaf.object->scalars[0], leaf.id);
+void CompactSphereNode::reserve(size_t n) {
+  set_.reserve(n);
+  leafBytes_.reset(
+      n ? static_cast<std::byte *>(::operator new[](n * sizeof(Leaf), std::align_val_t(alignof(Leaf)))) : nullptr);
+  leafRoom_ = n;
 }
 
-bool CompactSphereNode::finish() {
+bool CompactSphereNode::add(const Object &o, uint32_t id) {
+  if (leafCount_ == leafRoom_) return false;
+  Leaf *leaf = new (reinterpret_cast<Leaf *>(leafBytes_.get()) + leafCount_) Leaf(o);
+  leaf->id = id;
+  leaves_[id] = leaf;
+  set_.add(o.points[0], o.scalars[0], uint32_t(leafCount_));
+  ++leafCount_;
+  return true;
+}
+
+bool CompactSphereNode::finish(bool buildTree) {
   if (set_.empty()) return false;
-  set_.build();
+  if (buildTree) set_.build();
   bounds = set_.bounds();
   opaque = true;
   absorbing = false;
   return true;
 }
 
+CompactSphereNode::~CompactSphereNode() {
+  Leaf *leaves = reinterpret_cast<Leaf *>(leafBytes_.get());
+  for (size_t i = 0; i < leafCount_; ++i) leaves[i].~Leaf();
+}
+
+template <class F> void CompactSphereNode::forCandidates(const Ray &ray, double tMin, double tMax, F &&f) const {
+  std::vector<uint32_t> slots;
+  set_.candidateSlots(ray, tMin, tMax, slots);
+  for (uint32_t slot : slots) f(&leafAt(set_.payloadOf(slot)));
+}
+
 // The set as a solid is the union of its spheres (used only if it ever became
 // a CSG operand; top-level items need intersect()).
 void CompactSphereNode::spans(const Ray &ray, SpanList &out) const {
   SpanList acc, one, merged;
-  set_.forCandidates(ray, -INFINITY, INFINITY, [&](uint32_t id) {
-    const Leaf *leaf = leaves_[id];
+  forCandidates(ray, -INFINITY, INFINITY, [&](const Leaf *leaf) {
     IntervalList iv;
     LeafShape(*leaf)->intervals(ray, iv);
     one.clear();
@@ -47,8 +70,7 @@ void CompactSphereNode::spans(const Ray &ray, SpanList &out) const {
 
 void CompactSphereNode::crossings(const Ray &ray, CrossingList &out) const {
   CrossingList all;
-  set_.forCandidates(ray, -INFINITY, INFINITY, [&](uint32_t id) {
-    const Leaf *leaf = leaves_[id];
+  forCandidates(ray, -INFINITY, INFINITY, [&](const Leaf *leaf) {
     HitList hl;
     LeafShape(*leaf)->crossings(ray, hl);
     for (const Hit &h : hl) all.push_back({h.t, leaf, h, false});
@@ -60,8 +82,8 @@ void CompactSphereNode::crossings(const Ray &ray, CrossingList &out) const {
 bool CompactSphereNode::inside(Vec3 p) const {
   // The boxes containing p are those a zero-length segment at p meets.
   bool in = false;
-  set_.forCandidates(Ray{p, {1, 0, 0}}, 0, 0, [&](uint32_t id) {
-    if (!in) in = LeafShape(*leaves_[id])->inside(p);
+  forCandidates(Ray{p, {1, 0, 0}}, 0, 0, [&](const Leaf *leaf) {
+    if (!in) in = LeafShape(*leaf)->inside(p);
   });
   return in;
 }

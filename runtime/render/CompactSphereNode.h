@@ -4,42 +4,62 @@
 // tree, and rays go through SIMD nodes.
 //
 // Only spheres whose hits need nothing but the nearest crossing qualify: no
-// transform, opaque, casting shadows, outside any CSG. Each keeps its own Leaf
+// transform, opaque, casting shadows, outside any CSG. Each has its own Leaf
 // (in SceneGeometry::leaves(), with its id), so shading and every consumer of
 // SceneHit see them as they see any other leaf; the Leaf has no Shape, which
 // LeafShape makes from the object when a hit needs it.
+//
+// The node keeps those leaves itself, in one array in the order they were
+// added (their ids' order), indexed by the sphere set's payload: a hit's leaf
+// is found without loading a pointer (at 10^6 spheres the load of a leaf
+// pointer by id was 16% of a primary ray's query), and passes over every
+// leaf or object read memory in order.
 #pragma once
 
 #include "runtime/accel/SphereSet.h"
 #include "runtime/render/SceneGeometry.h"
 
+#include <cstddef>
 #include <memory>
+#include <new>
 #include <vector>
 
 namespace imagin {
 
 class CompactSphereNode final : public GeoNode {
 public:
-  // `leaves` is the geometry's leaf list: payloads index it.
-  explicit CompactSphereNode(const std::vector<Leaf *> &leaves) : leaves_(leaves) {}
+  // `leaves` is the geometry's leaf list, by id: finish() puts the set's
+  // leaves in it.
+  explicit CompactSphereNode(std::vector<Leaf *> &leaves) : leaves_(leaves) {}
+  CompactSphereNode(const CompactSphereNode &) = delete;
+  CompactSphereNode &operator=(const CompactSphereNode &) = delete;
 
   // Whether a top-level object can join the set.
   static bool eligible(const Object &o);
-  // Adds the leaf of an eligible object; it must already be in `leaves` at index leaf.id.
-  void add(const Leaf &leaf);
-  // Room for n spheres (build() gives back what is not used).
-  void reserve(size_t n) { set_.reserve(n); }
-  // Builds the tree; false when the set is empty.
-  bool finish();
+  // Room for n leaves, allocated once: the number of objects that will be
+  // added (the leaves never move, so the array cannot grow).
+  void reserve(size_t n);
+  // Adds an eligible object, its leaf with id `id` (entered at that index of
+  // `leaves`). False when the room reserve() made is full: the caller gives
+  // the object a leaf of its own elsewhere.
+  bool add(const Object &o, uint32_t id);
+  // Builds the tree; false when the set is empty. Without `buildTree`
+  // (leaves only, no queries) nothing is built.
+  bool finish(bool buildTree = true);
 
   const SphereSet &set() const { return set_; }
+  size_t size() const { return leafCount_; }
+  // Its leaves, in the order added (SceneGeometry::forEachLeaf).
+  template <class F> void forEachLeaf(F &&f) const {
+    for (size_t i = 0; i < leafCount_; ++i) f(leafAt(uint32_t(i)));
+  }
 
   // Inline: SceneGeometry calls it directly when the set is its only bounded item.
   bool intersect(const Ray &ray, double tMin, double tMax, SceneHit &hit) const override {
-    uint32_t id;
+    uint32_t index;
     double t;
-    if (!set_.nearest(ray, tMin, tMax, id, t)) return false;
-    hit = {t, leaves_[id], Hit{t, 0, 0}, false};
+    if (!set_.nearest(ray, tMin, tMax, index, t)) return false;
+    hit = {t, &leafAt(index), Hit{t, 0, 0}, false};
     return true;
   }
   void spans(const Ray &ray, SpanList &out) const override;
@@ -48,9 +68,28 @@ public:
   // Whether any sphere blocks the segment (shadow rays of opaque nodes).
   bool occluded(const Ray &ray, double tMin, double tMax) const { return set_.any(ray, tMin, tMax); }
 
+  ~CompactSphereNode() override;
+
 private:
-  const std::vector<Leaf *> &leaves_;
+  const Leaf &leafAt(uint32_t index) const { return reinterpret_cast<const Leaf *>(leafBytes_.get())[index]; }
+  // f(leaf) for every sphere whose box the segment meets.
+  template <class F> void forCandidates(const Ray &ray, double tMin, double tMax, F &&f) const;
+
+  std::vector<Leaf *> &leaves_;
   SphereSet set_;
+  // Leaf is neither copyable nor movable (Leaf::shading points at itself):
+  // the array is raw storage, each leaf constructed in place.
+  struct FreeBytes {
+    void operator()(std::byte *p) const { ::operator delete[](p, std::align_val_t(alignof(Leaf))); }
+  };
+  std::unique_ptr<std::byte[], FreeBytes> leafBytes_;
+  size_t leafCount_ = 0, leafRoom_ = 0;
 };
+
+template <class F> void SceneGeometry::forEachLeaf(F &&f) const {
+  for (const Leaf &leaf : leafStore_) f(leaf);
+  if (compactSpheres_) compactSpheres_->forEachLeaf(f);
+  if (fixed_) fixed_->forEachLeaf(f);
+}
 
 } // namespace imagin

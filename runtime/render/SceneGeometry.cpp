@@ -398,13 +398,11 @@ void SceneGeometry::addTopLevel(const Object &o, const Warn &warn) {
     return;
   }
   if (compactSpheres_ && CompactSphereNode::eligible(o)) {
-    // Into the compact set: a Leaf of its own, without a Shape (LeafShape
-    // makes it when a hit is shaded) or a tree node of its own.
-    Leaf *leaf = &leafStore_.emplace_back(o);
-    leaf->id = uint32_t(leaves_.size());
-    compactSpheres_->add(*leaf);
-    leaves_.push_back(leaf);
-    return;
+    // Into the compact set: no tree node of its own, and a Leaf without a
+    // Shape (LeafShape makes it when a hit is shaded), which the set keeps.
+    leaves_.push_back(nullptr);
+    if (compactSpheres_->add(o, uint32_t(leaves_.size() - 1))) return;
+    leaves_.pop_back();   // (the set is full: counted wrong; a leaf of its own below)
   }
   GeoNode *n = buildNode(o, warn);
   if (!n) return;
@@ -424,10 +422,19 @@ void SceneGeometry::buildObjects(size_t count, ObjectAt objectAt, bool keepRange
   auto spheres = std::make_unique<CompactSphereNode>(leaves_);
   compactSpheres_ = spheres.get();
   nodes_.push_back(std::move(spheres));
-  size_t topSpheres = 0;
-  for (size_t i = 0; i < count; ++i) topSpheres += objectAt(i).kind == Object::Kind::Sphere;
-  compactSpheres_->reserve(topSpheres);
-  leaves_.reserve(topSpheres);
+  // The spheres addTopLevel will put in the compact set (its leaves are
+  // allocated once, for exactly these).
+  size_t compact = 0;
+  auto countCompact = [&](const Object &o, auto &self) -> void {
+    if (o.kind == Object::Kind::Composite) {
+      for (const Object &c : o.children) self(c, self);
+    } else {
+      compact += CompactSphereNode::eligible(o);
+    }
+  };
+  for (size_t i = 0; i < count; ++i) countCompact(objectAt(i), countCompact);
+  compactSpheres_->reserve(compact);
+  leaves_.reserve(compact);
   if (keepRanges) objectLeaves_.reserve(count);
   for (size_t i = 0; i < count; ++i) {
     // An object's leaves are made one after another, so they are a range.
@@ -435,7 +442,10 @@ void SceneGeometry::buildObjects(size_t count, ObjectAt objectAt, bool keepRange
     addTopLevel(objectAt(i), warn);
     if (keepRanges) objectLeaves_.push_back({first, uint32_t(leaves_.size()) - first});
   }
-  if (!accelerate) return;
+  if (!accelerate) {
+    compactSpheres_->finish(false);
+    return;
+  }
   if (compactSpheres_->finish()) bounded_.push_back(compactSpheres_);
   spheresOnly_ = bounded_.size() == 1 && bounded_[0] == compactSpheres_;
   unboundedOpaque_ = std::all_of(unbounded_.begin(), unbounded_.end(), [](const GeoNode *n) { return n->opaque; });

@@ -203,6 +203,10 @@ public:
   // Every leaf (a frame's: its moving objects', then its fixed part's), and
   // only those this geometry built.
   LeafList leaves() const { return {leaves_, fixed_ ? &fixed_->leaves_ : nullptr}; }
+  // The same leaves, in the order they lie in memory, not by id: for passes
+  // over all of them whose order does not matter. (By id, the compact set's
+  // leaves, kept in its tree's order, are read at random: 10 ms at 10^6.)
+  template <class F> void forEachLeaf(F &&f) const;   // (in CompactSphereNode.h)
   const std::vector<Leaf *> &ownLeaves() const { return leaves_; }
   const Bvh &bvh() const { return bvh_; }
   size_t topLevelCount() const { return bounded_.size() + unbounded_.size(); }
@@ -227,11 +231,11 @@ private:
   // (--aa-depth 1, one thread: glass_mirrors, 7 nodes, -9.5%; whitted -4%).
   static constexpr size_t kDirectItems = 8;
 
-  // The leaves, in a deque that never moves them (hits, CSG nodes and the
-  // compact sphere set point at them), without a heap block each: 10^6
-  // spheres' leaves took 64 MB in blocks of their own, 48 MB here.
+  // The leaves outside the compact sphere set (which keeps its own), in a
+  // deque that never moves them (hits and CSG nodes point at them), without
+  // a heap block each.
   std::deque<Leaf> leafStore_;
-  std::vector<Leaf *> leaves_;   // leafStore_'s, by id
+  std::vector<Leaf *> leaves_;   // by id: leafStore_'s, and the compact set's (CompactSphereNode)
   std::vector<std::unique_ptr<GeoNode>> nodes_;
   std::vector<const GeoNode *> bounded_, unbounded_;
   Bvh bvh_;

@@ -4,6 +4,7 @@
 // input, and the memory per sphere of the renderer's structures.
 #include "runtime/accel/CompactBvh.h"
 #include "runtime/accel/SphereSet.h"
+#include "runtime/render/CompactSphereNode.h"
 #include "runtime/render/SceneGeometry.h"
 
 #include <gtest/gtest.h>
@@ -134,7 +135,10 @@ TEST(CompactBvh, DepthStaysBoundedOnDegenerateInput) {
   }
 }
 
-TEST(CompactSpheres, AtMostTwoHundredBytesPerSphere) {
+// The budget is 200 bytes; the layout takes about 116 (32 of leaf, 8
+// of leaf pointer, 36 of record and payload, the tree), so the bound is set
+// where a regression shows long before the budget is reached.
+TEST(CompactSpheres, WellUnderTwoHundredBytesPerSphere) {
   const int n = 200000;
   std::vector<Object> objects = cloud(n, 8, 200);
   struct mallinfo2 before = mallinfo2();
@@ -144,6 +148,75 @@ TEST(CompactSpheres, AtMostTwoHundredBytesPerSphere) {
     struct mallinfo2 after = mallinfo2();
     double bytes = double((after.uordblks + after.hblkhd) - (before.uordblks + before.hblkhd));
     std::printf("[compact] %d spheres: %.1f bytes per sphere (leaves, shapes, records, trees)\n", n, bytes / n);
-    EXPECT_LE(bytes / n, 200.0);
+    EXPECT_LE(bytes / n, 130.0);
   }
+}
+
+// Spheres inside top-level composites join the set as well (the set's leaves
+// are allocated once, for the count made before adding): every leaf is at its
+// id, belongs to the object flattened into that place, and is what a ray
+// aimed at that object's centre finds.
+TEST(CompactSpheres, SpheresOfCompositesJoinTheSetAtTheirIds) {
+  std::vector<Object> objects;
+  std::vector<const Object *> flat;   // the leaf objects in render order
+  for (int g = 0; g < 40; ++g) {
+    Object group;
+    group.kind = Object::Kind::Composite;
+    for (int k = 0; k < 5; ++k) group.children.push_back(sphere({double(g) * 3, double(k) * 3, 0}, 0.5));
+    if (g % 2 == 0) {   // a composite nested in the composite
+      Object inner;
+      inner.kind = Object::Kind::Composite;
+      inner.children.push_back(sphere({double(g) * 3, 15, 0}, 0.5));
+      group.children.push_back(inner);
+    }
+    objects.push_back(group);
+    objects.push_back(sphere({double(g) * 3, 18, 0}, 0.5));
+  }
+  for (const Object &o : objects) {
+    if (o.kind != Object::Kind::Composite) {
+      flat.push_back(&o);
+      continue;
+    }
+    for (const Object &c : o.children) {
+      if (c.kind == Object::Kind::Composite) flat.push_back(&c.children[0]);
+      else flat.push_back(&c);
+    }
+  }
+  SceneGeometry g;
+  g.build(objects, {});
+  ASSERT_EQ(g.leaves().size(), flat.size());
+  EXPECT_EQ(g.topLevelCount(), 1u);   // all of them in the compact set
+  size_t visited = 0;
+  g.forEachLeaf([&](const Leaf &) { ++visited; });
+  EXPECT_EQ(visited, flat.size());
+  for (size_t id = 0; id < flat.size(); ++id) {
+    const Leaf *leaf = g.leaves()[id];
+    ASSERT_NE(leaf, nullptr) << id;
+    EXPECT_EQ(leaf->id, id);
+    EXPECT_EQ(leaf->object, flat[id]) << id;
+    const Vec3 c = flat[id]->points[0];
+    SceneHit h;
+    ASSERT_TRUE(g.nearest({c + Vec3{0, 0, 10}, {0, 0, -1}}, 0, INFINITY, h)) << id;
+    EXPECT_EQ(h.leaf, leaf) << id;
+    EXPECT_EQ(h.t, 9.5) << id;
+  }
+}
+
+// What the set cannot take, once the room it was given is full, it refuses,
+// so that the object can be given a leaf of its own.
+TEST(CompactSpheres, AFullSetRefusesMore) {
+  std::vector<Leaf *> leaves(3, nullptr);
+  CompactSphereNode node(leaves);
+  node.reserve(2);
+  Object a = sphere({0, 0, 0}, 1), b = sphere({3, 0, 0}, 1), c = sphere({6, 0, 0}, 1);
+  EXPECT_TRUE(node.add(a, 0));
+  EXPECT_TRUE(node.add(b, 1));
+  EXPECT_FALSE(node.add(c, 2));
+  EXPECT_EQ(leaves[2], nullptr);
+  ASSERT_TRUE(node.finish());
+  SceneHit h;
+  ASSERT_TRUE(node.intersect({{3, 0, 10}, {0, 0, -1}}, 0, INFINITY, h));
+  EXPECT_EQ(h.leaf, leaves[1]);
+  EXPECT_EQ(h.leaf->object, &b);
+  EXPECT_FALSE(node.intersect({{6, 0, 10}, {0, 0, -1}}, 0, INFINITY, h));
 }
