@@ -210,6 +210,14 @@ void buildSubtree(std::vector<CompactBvhNode> &nodes, Ref *refs, Task root, cons
   }
 }
 
+// The primitives in their final order (order[slot] is the primitive at
+// slot), taken from the references, which are then given back.
+void takeOrder(std::vector<Ref> &refs, std::vector<uint32_t> &order) {
+  order.resize(refs.size());
+  for (size_t i = 0; i < refs.size(); ++i) order[i] = refs[i].index;
+  std::vector<Ref>().swap(refs);
+}
+
 // Subtrees of at least this many primitives are worth a thread's start.
 constexpr uint32_t kParallelGrain = 1u << 15;
 
@@ -294,6 +302,10 @@ void CompactBvh::build(uint32_t n, const std::function<Bounds3(uint32_t)> &boxOf
     std::thread helper(work);
     work();
     helper.join();
+    // The primitives' order is final: the references go before the splice
+    // below copies the nodes (its target can take their memory, 28 bytes a
+    // primitive: at 10^6 spheres the copy no longer raises the peak).
+    takeOrder(refs, order_);
     // Splice: the top's nodes keep their indices; subtree i's root replaces
     // its placeholder in the top, its other nodes follow the top in order.
     size_t total = top.size();
@@ -311,8 +323,7 @@ void CompactBvh::build(uint32_t n, const std::function<Bounds3(uint32_t)> &boxOf
       std::vector<CompactBvhNode>().swap(parts[i]);
     }
   }
-  order_.resize(n);
-  for (uint32_t i = 0; i < n; ++i) order_[i] = refs[i].index;
+  if (!refs.empty()) takeOrder(refs, order_);
 }
 
 } // namespace imagin

@@ -10,7 +10,7 @@
 
 namespace imagin::test {
 
-// The resident kilobytes of the mapping that starts at p (/proc/self/smaps).
+// The resident kilobytes of the mapping that holds address p (/proc/self/smaps).
 inline long residentKb(const void *p) {
   std::ifstream in("/proc/self/smaps");
   std::string line;
@@ -21,7 +21,7 @@ inline long residentKb(const void *p) {
     char dash;
     std::istringstream head(line);
     if (head >> std::hex >> lo >> dash >> hi && dash == '-') {
-      inside = lo == at;
+      inside = at >= lo && at < hi;
       continue;
     }
     if (inside && line.rfind("Rss:", 0) == 0) return std::strtol(line.c_str() + 4, nullptr, 10);
