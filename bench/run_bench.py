@@ -1548,7 +1548,17 @@ def write_results_md(args, tools, machine, lines, plots, elapsed, argv):
             "- Whole run: %.0f s. Raw figures: [results/bench.csv](results/bench.csv)." % elapsed, ""]
     tail = ["", "## Plots", ""] + ["![%s](%s)" % (os.path.basename(c), c) for c in copied]
     with open(args.results_md, "w") as f:
-        f.write("\n".join(head + lines + tail) + "\n")
+        f.write("\n".join(head + lines + by_hand_sections(md_dir) + tail) + "\n")
+
+
+def by_hand_sections(md_dir):
+    """The sections of RESULTS.md measured by hand (RESULTS-by-hand.md beside it), so that
+    regenerating the file keeps them: its lines after a blank one, or nothing."""
+    path = os.path.join(md_dir, "RESULTS-by-hand.md")
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return [""] + f.read().rstrip("\n").split("\n")
 
 
 if __name__ == "__main__":

@@ -335,5 +335,33 @@ class Suite(unittest.TestCase):
         self.assertEqual([s["name"] for s in run_bench.load_suite({"whitted"}, None)], ["whitted"])
 
 
+class ResultsMarkdown(unittest.TestCase):
+    """Regenerating RESULTS.md keeps the sections measured by hand (RESULTS-by-hand.md)."""
+
+    def write(self, hand):
+        import types
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "out")
+            os.makedirs(out)
+            open(os.path.join(out, "bench.csv"), "w").write("scene\n")
+            if hand is not None:
+                open(os.path.join(d, "RESULTS-by-hand.md"), "w").write(hand)
+            args = types.SimpleNamespace(results_md=os.path.join(d, "RESULTS.md"), out=out, size=(4, 3),
+                                         ladder=[1], ref_factor=16, threads=2)
+            tools = types.SimpleNamespace(version="test")
+            run_bench.write_results_md(args, tools, "a machine", ["## Runs", "", "generated"], [], 1.0, ["--x"])
+            return open(args.results_md).read().split("\n")
+
+    def test_hand_sections_come_after_the_generated_ones_and_before_the_plots(self):
+        md = self.write("## By hand\n\nmeasured\n")
+        self.assertLess(md.index("generated"), md.index("## By hand"))
+        self.assertLess(md.index("measured"), md.index("## Plots"))
+        self.assertEqual(md[md.index("## By hand") - 1], "")
+
+    def test_without_the_file_only_the_generated_sections(self):
+        md = self.write(None)
+        self.assertEqual(md[md.index("generated") + 1:md.index("## Plots")], [""])
+
+
 if __name__ == "__main__":
     unittest.main()
