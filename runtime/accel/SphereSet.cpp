@@ -134,10 +134,6 @@ bool SphereSet::nearest(const Ray &ray, double tMin, double tMax, uint32_t &payl
   return true;
 }
 
-bool SphereSet::nearestSlot(const Ray &ray, double tMin, double tMax, uint32_t &slot, double &t) const {
-  return nearestWith<false>(ray, tMin, tMax, slot, t, nullptr);
-}
-
 bool SphereSet::nearestCounted(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t,
                                TraversalCounts &counts) const {
   uint32_t slot;

@@ -70,12 +70,8 @@ public:
 
   // Nearest sphere crossed with tMin < t < tMax: its payload and t.
   bool nearest(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t) const;
-  // The same query, giving the sphere's slot (its place in the tree's leaf
-  // order) instead of its payload: callers that keep their own per-sphere
-  // data in slot order skip the payload's load, a cache miss of its own on
-  // large sets (CompactSphereNode).
-  bool nearestSlot(const Ray &ray, double tMin, double tMax, uint32_t &slot, double &t) const;
-  // The payload of the sphere in `slot` (before build(): the order of add()).
+  // The payload of the sphere in `slot` (its place in the tree's leaf order;
+  // before build(), the order of add()).
   uint32_t payloadOf(uint32_t slot) const { return payload_[slot]; }
   // The same query, adding its work to `counts` (benchmarks: whether the work
   // a ray costs grows as log n, apart from what memory adds to its time).
@@ -120,7 +116,7 @@ public:
   }
 
 private:
-  // The walk of nearest(), nearestSlot() (kCount false, counts unused) and
+  // The walk of nearest() (kCount false, counts unused) and
   // nearestCounted(): the slot found.
   template <bool kCount>
   bool nearestWith(const Ray &ray, double tMin, double tMax, uint32_t &slot, double &t,

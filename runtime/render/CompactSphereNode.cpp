@@ -16,6 +16,7 @@ bool CompactSphereNode::eligible(const Object &o) {
 }
 
 void CompactSphereNode::reserve(size_t n) {
+  if (leafBytes_) return;
   set_.reserve(n);
   leafBytes_.reset(
       n ? static_cast<std::byte *>(::operator new[](n * sizeof(Leaf), std::align_val_t(alignof(Leaf)))) : nullptr);

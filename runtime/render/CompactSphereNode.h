@@ -1,7 +1,7 @@
 // The top-level untransformed, opaque spheres of a scene gathered into one
 // item of the top-level BVH (a SphereSet with its own wide tree), so a scene
-// of 10^6 spheres costs per sphere its Leaf plus about 60 bytes of records and
-// tree, and rays go through SIMD nodes.
+// of 10^6 spheres costs per sphere its 32-byte Leaf, the geometry's pointer to
+// it and about 60 bytes of records and tree, and rays go through SIMD nodes.
 //
 // Only spheres whose hits need nothing but the nearest crossing qualify: no
 // transform, opaque, casting shadows, outside any CSG. Each has its own Leaf
@@ -28,7 +28,7 @@ namespace imagin {
 
 class CompactSphereNode final : public GeoNode {
 public:
-  // `leaves` is the geometry's leaf list, by id: finish() puts the set's
+  // `leaves` is the geometry's leaf list, by id: add() enters the set's
   // leaves in it.
   explicit CompactSphereNode(std::vector<Leaf *> &leaves) : leaves_(leaves) {}
   CompactSphereNode(const CompactSphereNode &) = delete;
@@ -36,8 +36,9 @@ public:
 
   // Whether a top-level object can join the set.
   static bool eligible(const Object &o);
-  // Room for n leaves, allocated once: the number of objects that will be
-  // added (the leaves never move, so the array cannot grow).
+  // Room for n leaves, allocated once, before any add(): the number of
+  // objects that will be added (the leaves never move, so the array cannot
+  // grow; a second call is ignored).
   void reserve(size_t n);
   // Adds an eligible object, its leaf with id `id` (entered at that index of
   // `leaves`). False when the room reserve() made is full: the caller gives
@@ -48,7 +49,6 @@ public:
   bool finish(bool buildTree = true);
 
   const SphereSet &set() const { return set_; }
-  size_t size() const { return leafCount_; }
   // Its leaves, in the order added (SceneGeometry::forEachLeaf).
   template <class F> void forEachLeaf(F &&f) const {
     for (size_t i = 0; i < leafCount_; ++i) f(leafAt(uint32_t(i)));
