@@ -70,9 +70,6 @@ public:
 
   // Nearest sphere crossed with tMin < t < tMax: its payload and t.
   bool nearest(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t) const;
-  // The payload of the sphere in `slot` (its place in the tree's leaf order;
-  // before build(), the order of add()).
-  uint32_t payloadOf(uint32_t slot) const { return payload_[slot]; }
   // The same query, adding its work to `counts` (benchmarks: whether the work
   // a ray costs grows as log n, apart from what memory adds to its time).
   bool nearestCounted(const Ray &ray, double tMin, double tMax, uint32_t &payload, double &t,

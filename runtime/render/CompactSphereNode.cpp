@@ -47,17 +47,12 @@ CompactSphereNode::~CompactSphereNode() {
   for (size_t i = 0; i < leafCount_; ++i) leaves[i].~Leaf();
 }
 
-template <class F> void CompactSphereNode::forCandidates(const Ray &ray, double tMin, double tMax, F &&f) const {
-  std::vector<uint32_t> slots;
-  set_.candidateSlots(ray, tMin, tMax, slots);
-  for (uint32_t slot : slots) f(&leafAt(set_.payloadOf(slot)));
-}
-
 // The set as a solid is the union of its spheres (used only if it ever became
 // a CSG operand; top-level items need intersect()).
 void CompactSphereNode::spans(const Ray &ray, SpanList &out) const {
   SpanList acc, one, merged;
-  forCandidates(ray, -INFINITY, INFINITY, [&](const Leaf *leaf) {
+  set_.forCandidates(ray, -INFINITY, INFINITY, [&](uint32_t index) {
+    const Leaf *leaf = &leafAt(index);
     IntervalList iv;
     LeafShape(*leaf)->intervals(ray, iv);
     one.clear();
@@ -71,7 +66,8 @@ void CompactSphereNode::spans(const Ray &ray, SpanList &out) const {
 
 void CompactSphereNode::crossings(const Ray &ray, CrossingList &out) const {
   CrossingList all;
-  forCandidates(ray, -INFINITY, INFINITY, [&](const Leaf *leaf) {
+  set_.forCandidates(ray, -INFINITY, INFINITY, [&](uint32_t index) {
+    const Leaf *leaf = &leafAt(index);
     HitList hl;
     LeafShape(*leaf)->crossings(ray, hl);
     for (const Hit &h : hl) all.push_back({h.t, leaf, h, false});
@@ -83,8 +79,8 @@ void CompactSphereNode::crossings(const Ray &ray, CrossingList &out) const {
 bool CompactSphereNode::inside(Vec3 p) const {
   // The boxes containing p are those a zero-length segment at p meets.
   bool in = false;
-  forCandidates(Ray{p, {1, 0, 0}}, 0, 0, [&](const Leaf *leaf) {
-    if (!in) in = LeafShape(*leaf)->inside(p);
+  set_.forCandidates(Ray{p, {1, 0, 0}}, 0, 0, [&](uint32_t index) {
+    if (!in) in = LeafShape(leafAt(index))->inside(p);
   });
   return in;
 }

@@ -72,8 +72,6 @@ public:
 
 private:
   const Leaf &leafAt(uint32_t index) const { return reinterpret_cast<const Leaf *>(leafBytes_.get())[index]; }
-  // f(leaf) for every sphere whose box the segment meets.
-  template <class F> void forCandidates(const Ray &ray, double tMin, double tMax, F &&f) const;
 
   std::vector<Leaf *> &leaves_;
   SphereSet set_;
