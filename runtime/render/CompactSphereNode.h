@@ -49,10 +49,6 @@ public:
   bool finish(bool buildTree = true);
 
   const SphereSet &set() const { return set_; }
-  // Its leaves, in the order added (SceneGeometry::forEachLeaf).
-  template <class F> void forEachLeaf(F &&f) const {
-    for (size_t i = 0; i < leafCount_; ++i) f(leafAt(uint32_t(i)));
-  }
 
   // Inline: SceneGeometry calls it directly when the set is its only bounded item.
   bool intersect(const Ray &ray, double tMin, double tMax, SceneHit &hit) const override {
@@ -83,11 +79,5 @@ private:
   std::unique_ptr<std::byte[], FreeBytes> leafBytes_;
   size_t leafCount_ = 0, leafRoom_ = 0;
 };
-
-template <class F> void SceneGeometry::forEachLeaf(F &&f) const {
-  for (const Leaf &leaf : leafStore_) f(leaf);
-  if (compactSpheres_) compactSpheres_->forEachLeaf(f);
-  if (fixed_) fixed_->forEachLeaf(f);
-}
 
 } // namespace imagin

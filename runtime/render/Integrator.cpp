@@ -2,7 +2,6 @@
 #include "runtime/render/Integrator.h"
 
 #include "runtime/math/MaterialPow.h"
-#include "runtime/render/CompactSphereNode.h"
 #include "runtime/render/Media.h"
 #include "runtime/render/Optics.h"
 #include "runtime/texture/LocalBase.h"
@@ -38,14 +37,14 @@ double surfaceOffset(Vec3 p, double travelled) {
 
 unsigned tracerFeaturesOf(const Scene &scene, const SceneGeometry &geometry) {
   unsigned f = scene.fogs.empty() ? 0u : unsigned(kTraceFog);
-  geometry.forEachLeaf([&](const Leaf &leaf) {
+  for (const auto &leaf : geometry.leaves()) {
     // The material and bumps that shade this leaf (an extraction's second
     // operand takes the first operand's).
-    const Leaf &owner = *leaf.shading;
+    const Leaf &owner = *leaf->shading;
     if (maxComponent(owner.material().reflection) > 0) f |= kTraceReflection;
     if (maxComponent(owner.material().transparency) > 0) f |= kTraceTransparency;
     if (!owner.object->bumps.empty() || owner.object->bumpsShader >= 0) f |= kTraceBumps;
-  });
+  }
   return f;
 }
 

@@ -203,10 +203,6 @@ public:
   // Every leaf (a frame's: its moving objects', then its fixed part's), and
   // only those this geometry built.
   LeafList leaves() const { return {leaves_, fixed_ ? &fixed_->leaves_ : nullptr}; }
-  // The same leaves, in the order they lie in memory, not by id: for passes
-  // over all of them whose order does not matter. (By id, the compact set's
-  // leaves, kept in its tree's order, are read at random: 10 ms at 10^6.)
-  template <class F> void forEachLeaf(F &&f) const;   // (in CompactSphereNode.h)
   const std::vector<Leaf *> &ownLeaves() const { return leaves_; }
   const Bvh &bvh() const { return bvh_; }
   size_t topLevelCount() const { return bounded_.size() + unbounded_.size(); }

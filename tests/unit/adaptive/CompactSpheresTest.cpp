@@ -186,9 +186,6 @@ TEST(CompactSpheres, SpheresOfCompositesJoinTheSetAtTheirIds) {
   g.build(objects, {});
   ASSERT_EQ(g.leaves().size(), flat.size());
   EXPECT_EQ(g.topLevelCount(), 1u);   // all of them in the compact set
-  size_t visited = 0;
-  g.forEachLeaf([&](const Leaf &) { ++visited; });
-  EXPECT_EQ(visited, flat.size());
   for (size_t id = 0; id < flat.size(); ++id) {
     const Leaf *leaf = g.leaves()[id];
     ASSERT_NE(leaf, nullptr) << id;
