@@ -281,7 +281,12 @@ bool compileExecutableTimed(const CompileInput &input, const CodegenOptions &opt
   auto machine = codegen::createTargetMachine(options, error);
   if (!machine) return false;
   const unsigned elfMachine = codegen::elfMachineOf(machine->getTargetTriple().str());
-  plan.module.sceneOutsideModule = elfMachine != 0;
+  TempDir dir;
+  if (!dir.create(error)) return false;
+  if (elfMachine != 0) {
+    plan.module.sceneObjectPath = (dir.path / "scene-data.o").string();
+    plan.module.sceneObjectMachine = elfMachine;
+  }
   t.prepare = secondsSince(start);
   BuiltModule built;
   const auto cache = codegen::ModuleCache::fromEnvironment(options.moduleCache);
@@ -290,8 +295,6 @@ bool compileExecutableTimed(const CompileInput &input, const CodegenOptions &opt
     return false;
   if (summary) *summary = summarize(built, plan);
 
-  TempDir dir;
-  if (!dir.create(error)) return false;
   std::string object = (dir.path / "scene.o").string();
   start = Clock::now();
   std::unique_ptr<llvm::MemoryBuffer> bytes;
@@ -305,13 +308,7 @@ bool compileExecutableTimed(const CompileInput &input, const CodegenOptions &opt
     }
   }
   std::vector<std::string> objects{object};
-  if (!built.report.embeddedScene.empty()) {
-    objects.push_back((dir.path / "scene-data.o").string());
-    if (!codegen::writeDataObject(objects.back(), codegen::kEmbeddedSceneSymbol, built.report.embeddedScene,
-                                  elfMachine, error))
-      return false;
-    std::string().swap(built.report.embeddedScene);
-  }
+  if (built.report.wroteSceneObject) objects.push_back(plan.module.sceneObjectPath);   // written by emitModule
   t.codegen = secondsSince(start);
   start = Clock::now();
   // Link beside the target and rename, so a failed link leaves no half file.

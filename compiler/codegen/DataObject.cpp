@@ -4,6 +4,7 @@
 #include "compiler/codegen/DataObject.h"
 
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 
 namespace imagin::codegen {
@@ -55,8 +56,30 @@ unsigned elfMachineOf(std::string_view triple) {
   return 0;
 }
 
-bool writeDataObject(const std::string &path, std::string_view symbol, std::string_view bytes, unsigned machine,
-                     std::string &error) {
+bool writeDataObject(const std::string &path, std::string_view symbol, unsigned machine, const DataSource &produce,
+                     uint64_t &size, std::string &error) {
+  // Layout: the 64-byte header, the data (at 64: 16-byte aligned), then the
+  // tail (symbols, string tables, section headers). The data is streamed
+  // first and the header, which needs the tail's offset, written over the
+  // placeholder at the start once the data's size is known.
+  const uint64_t dataOffset = 64;
+  std::ofstream file(path, std::ios::binary | std::ios::trunc);
+  const std::string placeholder(dataOffset, '\0');
+  file.write(placeholder.data(), std::streamsize(placeholder.size()));
+  size = 0;
+  const bool produced = produce([&](std::string_view piece) {
+    file.write(piece.data(), std::streamsize(piece.size()));
+    size += piece.size();
+    return bool(file);
+  });
+  if (!produced || !file) {
+    file.close();
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+    if (error.empty()) error = "cannot write " + path;
+    return false;
+  }
+
   std::string shstr(1, '\0'), str(1, '\0');
   const uint32_t dataName = addString(shstr, ".rodata." + std::string(symbol));
   const uint32_t symtabName = addString(shstr, ".symtab");
@@ -66,11 +89,9 @@ bool writeDataObject(const std::string &path, std::string_view symbol, std::stri
   const uint32_t symbolName = addString(str, symbol);
   Section sections[6];   // [0]: the null section
 
-  // Layout: the 64-byte header, the data (at 64: 16-byte aligned), then the
-  // tail (symbols, string tables, section headers) built with its offsets.
-  const uint64_t dataOffset = 64;
-  sections[1] = {dataName, kShtProgbits, kShfAlloc, dataOffset, bytes.size(), 0, 0, 16, 0};
-  const uint64_t tailOffset = (dataOffset + bytes.size() + 7) / 8 * 8;
+  sections[1] = {dataName, kShtProgbits, kShfAlloc, dataOffset, size, 0, 0, 16, 0};
+  const uint64_t tailOffset = (dataOffset + size + 7) / 8 * 8;
+  const std::string padding(tailOffset - dataOffset - size, '\0');
   Bytes tail;
   auto offset = [&] { return tailOffset + tail.out.size(); };
   // Symbols: the null symbol, then the global one (first non-local: 1).
@@ -81,7 +102,7 @@ bool writeDataObject(const std::string &path, std::string_view symbol, std::stri
   tail.u8(0);      // default visibility
   tail.u16(1);     // in the data section
   tail.u64(0);
-  tail.u64(bytes.size());
+  tail.u64(size);
   sections[3] = {strtabName, kShtStrtab, 0, offset(), str.size(), 0, 0, 1, 0};
   tail.out.append(str);
   sections[4] = {stackName, kShtProgbits, 0, offset(), 0, 0, 0, 1, 0};
@@ -122,17 +143,25 @@ bool writeDataObject(const std::string &path, std::string_view symbol, std::stri
   head.u16(6);
   head.u16(5);  // .shstrtab
 
-  std::ofstream file(path, std::ios::binary);
-  const std::string padding(tailOffset - dataOffset - bytes.size(), '\0');
-  file.write(head.out.data(), std::streamsize(head.out.size()));
-  file.write(bytes.data(), std::streamsize(bytes.size()));
   file.write(padding.data(), std::streamsize(padding.size()));
   file.write(tail.out.data(), std::streamsize(tail.out.size()));
+  file.seekp(0);
+  file.write(head.out.data(), std::streamsize(head.out.size()));
   if (!file.flush()) {
+    file.close();
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
     error = "cannot write " + path;
     return false;
   }
   return true;
+}
+
+bool writeDataObject(const std::string &path, std::string_view symbol, std::string_view bytes, unsigned machine,
+                     std::string &error) {
+  uint64_t size = 0;
+  return writeDataObject(
+      path, symbol, machine, [&](const DataSink &sink) { return sink(bytes); }, size, error);
 }
 
 } // namespace imagin::codegen

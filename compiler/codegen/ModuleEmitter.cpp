@@ -1,5 +1,6 @@
 #include "compiler/codegen/ModuleEmitter.h"
 
+#include "compiler/codegen/DataObject.h"
 #include "compiler/codegen/FunctionEmitter.h"
 #include "compiler/codegen/ModuleState.h"
 #include "compiler/codegen/SceneEmbedding.h"
@@ -182,17 +183,26 @@ std::unique_ptr<llvm::Module> emitModule(llvm::LLVMContext &context, const ir::M
   llvm::Constant *sceneData = d.null();
   uint64_t sceneSize = 0;
   if (plan.embedScene && plan.scene) {
-    std::string bytes;
-    if (!serializeSceneForEmbedding(*plan.scene, bytes, error)) return nullptr;
-    sceneSize = bytes.size();
-    report.embeddedSceneBytes = sceneSize;
-    if (plan.sceneOutsideModule) {
+    if (!plan.sceneObjectPath.empty()) {
+      const Scene &scene = *plan.scene;
+      if (!writeDataObject(
+              plan.sceneObjectPath, kEmbeddedSceneSymbol, plan.sceneObjectMachine,
+              [&](const DataSink &sink) {
+                uint64_t serialized = 0;   // the sink counts them too: sceneSize
+                return serializeSceneForEmbedding(scene, sink, serialized, error);
+              },
+              sceneSize, error))
+        return nullptr;
+      report.wroteSceneObject = true;
       sceneData = new llvm::GlobalVariable(*module, llvm::Type::getInt8Ty(context), true,
                                            llvm::GlobalValue::ExternalLinkage, nullptr, kEmbeddedSceneSymbol);
-      report.embeddedScene = std::move(bytes);
     } else {
+      std::string bytes;
+      if (!serializeSceneForEmbedding(*plan.scene, bytes, error)) return nullptr;
+      sceneSize = bytes.size();
       sceneData = d.bytes(bytes);
     }
+    report.embeddedSceneBytes = sceneSize;
   }
   std::vector<std::string> globalNames;
   for (const ir::Global &g : ir.globals) globalNames.push_back(g.name);

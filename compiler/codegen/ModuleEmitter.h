@@ -23,10 +23,14 @@ struct ModulePlan {
   bool emitScript = true;            // the script runs when the program runs
   Scene *scene = nullptr;            // the static scene (shader references rewritten)
   bool embedScene = false;           // serialize *scene for the program (render executables)
-  // Where the serialised scene goes: false, into the module as a constant;
-  // true, out of it, into ModuleReport::embeddedScene, for a data object
-  // (DataObject.h) defining kEmbeddedSceneSymbol, which the module references.
-  bool sceneOutsideModule = false;
+  // Where the serialised scene goes: with no path, into the module as a
+  // constant; else straight into a data object written there for ELF machine
+  // sceneObjectMachine (DataObject.h), defining kEmbeddedSceneSymbol, which
+  // the module references. Streamed as it is serialised: a scene of 10^6
+  // objects is 200 MB, which held whole (in a string that doubled its way
+  // there) was half of the compile's peak memory.
+  std::string sceneObjectPath;
+  unsigned sceneObjectMachine = 0;
   bool sceneDependsOnSeed = false;   // *scene used rnd: valid only for staticSeed
   uint64_t staticSeed = 0;
   bool specialize = true;
@@ -38,7 +42,7 @@ struct ModulePlan {
 struct ModuleReport {
   ShaderStats shaders;
   size_t embeddedSceneBytes = 0;
-  std::string embeddedScene;         // the bytes, when ModulePlan::sceneOutsideModule
+  bool wroteSceneObject = false;     // ModulePlan::sceneObjectPath was written
   std::string tracerSymbol;          // the tracer variant the descriptor names
 };
 

@@ -27,4 +27,19 @@ bool serializeSceneForEmbedding(const Scene &scene, std::string &bytes, std::str
 #endif
 }
 
+bool serializeSceneForEmbedding(const Scene &scene, const std::function<bool(std::string_view)> &sink,
+                                uint64_t &written, std::string &error) {
+  written = 0;
+#ifdef IMAGIN_HAVE_SCENE_SERIALIZE
+  if (serializeScene(scene, sink, written)) return true;
+  error = "cannot write the scene's bytes";
+  return false;
+#else
+  (void)scene;
+  (void)sink;
+  error = "scene serialization is not available in this build";
+  return false;
+#endif
+}
+
 } // namespace imagin::codegen

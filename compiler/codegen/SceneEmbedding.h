@@ -4,7 +4,10 @@
 
 #include "runtime/scene/Scene.h"
 
+#include <cstdint>
+#include <functional>
 #include <string>
+#include <string_view>
 
 namespace imagin::codegen {
 
@@ -13,5 +16,11 @@ bool canEmbedScenes();
 
 // False with a message when this build cannot serialize scenes.
 bool serializeSceneForEmbedding(const Scene &scene, std::string &bytes, std::string &error);
+
+// The same bytes handed to `sink` a piece at a time (SceneSerialize.h), for
+// a data object written as they come; `written` gets their count. False with
+// a message when this build cannot serialize scenes or the sink refused.
+bool serializeSceneForEmbedding(const Scene &scene, const std::function<bool(std::string_view)> &sink,
+                                uint64_t &written, std::string &error);
 
 } // namespace imagin::codegen

@@ -40,13 +40,17 @@ public:
   std::string out;
   LastMaterialWritten lastMaterial;
 
+  // Without a sink, `out` collects every byte. With one, `out` is handed to
+  // it and emptied at the end of each object once it holds a megabyte, so a
+  // scene of 10^6 objects (200 MB) never sits in memory whole, nor in a
+  // string that doubles up to 256 MB with the 128 MB it outgrew beside it.
+  explicit Writer(const SceneByteSink *sink = nullptr) : sink_(sink) {
+    if (sink_) out.reserve(kPiece + kPiece / 4);
+  }
+
   void u8(uint8_t &v) { out.push_back(static_cast<char>(v)); }
-  void u32(uint32_t &v) {
-    for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
-  }
-  void u64(uint64_t &v) {
-    for (int i = 0; i < 8; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
-  }
+  void u32(uint32_t &v) { le(v, 4); }
+  void u64(uint64_t &v) { le(v, 8); }
   void i32(int32_t &v) {
     uint32_t u = static_cast<uint32_t>(v);
     u32(u);
@@ -75,7 +79,37 @@ public:
   }
   bool ok() const { return true; }
   bool enter() { return true; }
-  void leave() {}
+  void leave() {
+    if (sink_ && out.size() >= kPiece) flush();
+  }
+
+  // Hands what is left to the sink; false when the sink refused a piece.
+  bool finish() {
+    if (sink_ && !out.empty()) flush();
+    return !refused_;
+  }
+  uint64_t written() const { return handed_ + out.size(); }
+
+private:
+  static constexpr size_t kPiece = size_t(1) << 20;
+
+  void le(uint64_t v, int n) {
+    char bytes[8];
+    for (int i = 0; i < n; ++i) bytes[i] = static_cast<char>((v >> (8 * i)) & 0xff);
+    out.append(bytes, size_t(n));
+  }
+  void flush() {
+    // After a refusal the rest is counted but not handed on: the caller
+    // reports the failed write, and stopping the walk midway would need a
+    // check in every io function.
+    if (!refused_ && !(*sink_)(out)) refused_ = true;
+    handed_ += out.size();
+    out.clear();
+  }
+
+  const SceneByteSink *sink_;
+  uint64_t handed_ = 0;
+  bool refused_ = false;
 };
 
 // Feeds every value to a Fingerprint instead of a string: the same fields,
@@ -490,14 +524,30 @@ template <class A> void io(A &a, Scene &s) {
 
 } // namespace
 
-std::string serializeScene(const Scene &scene) {
-  Writer w;
+namespace {
+
+void writeScene(Writer &w, const Scene &scene) {
   w.out.append(kMagic, 4);
   uint32_t version = kSceneFormatVersion;
   w.u32(version);
   // The writer only reads through the reference; io is shared with the reader.
   io(w, const_cast<Scene &>(scene));
+}
+
+} // namespace
+
+std::string serializeScene(const Scene &scene) {
+  Writer w;
+  writeScene(w, scene);
   return std::move(w.out);
+}
+
+bool serializeScene(const Scene &scene, const SceneByteSink &sink, uint64_t &written) {
+  Writer w(&sink);
+  writeScene(w, scene);
+  const bool ok = w.finish();
+  written = w.written();
+  return ok;
 }
 
 std::string fingerprintScene(const Scene &scene) {

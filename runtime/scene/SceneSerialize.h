@@ -10,6 +10,8 @@
 
 #include "runtime/scene/Scene.h"
 
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -18,6 +20,17 @@ namespace imagin {
 inline constexpr uint32_t kSceneFormatVersion = 3;
 
 std::string serializeScene(const Scene &scene);
+
+// Receives serialised bytes in order, a piece at a time; false: the bytes
+// could not be taken (a failed write), and the rest is not offered.
+using SceneByteSink = std::function<bool(std::string_view)>;
+
+// The bytes of serializeScene(scene), handed to `sink` in pieces of about a
+// megabyte (at most a megabyte plus one object's bytes), so that they need
+// never be held whole: the render executable's data object is written
+// straight from the scene. `written` gets their count. False when the sink
+// refused a piece.
+bool serializeScene(const Scene &scene, const SceneByteSink &sink, uint64_t &written);
 
 // The fingerprint (runtime/math/Fingerprint.h, 32 hex digits) of exactly
 // what serializeScene writes, without building the bytes.

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace fs = std::filesystem;
@@ -66,6 +67,49 @@ TEST(DataObject, LinkedProgramSeesTheBytes) {
       << out;
   ASSERT_EQ(shell((dir / "prog").string(), out), 0);
   EXPECT_EQ(out, std::to_string(sum) + " 0\n");
+  fs::remove_all(dir);
+}
+
+// Streamed in pieces, the object is the same file as written from the whole
+// bytes; a source that fails leaves no file and its own message.
+TEST(DataObject, StreamedInPiecesIsTheSameFile) {
+  fs::path dir = fs::temp_directory_path() / ("imagin-data-object-stream-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  std::string bytes;
+  for (int i = 0; i < 70001; ++i) bytes.push_back(char((i * 13 + i / 97) & 0xff));
+  std::string error;
+  ASSERT_TRUE(imagin::codegen::writeDataObject((dir / "whole.o").string(), "blob", bytes, 62, error)) << error;
+  uint64_t size = 0;
+  ASSERT_TRUE(imagin::codegen::writeDataObject(
+      (dir / "pieces.o").string(), "blob", 62,
+      [&](const imagin::codegen::DataSink &sink) {
+        for (size_t at = 0; at < bytes.size(); at += 4099)
+          if (!sink(std::string_view(bytes).substr(at, 4099))) return false;
+        return true;
+      },
+      size, error))
+      << error;
+  EXPECT_EQ(size, bytes.size());
+  auto read = [](const fs::path &p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string whole = read(dir / "whole.o");
+  EXPECT_EQ(read(dir / "pieces.o"), whole);
+  EXPECT_GT(whole.size(), bytes.size());
+  EXPECT_EQ(whole.substr(64, bytes.size()), bytes);   // the data at 64, as the section header says
+
+  error.clear();
+  EXPECT_FALSE(imagin::codegen::writeDataObject(
+      (dir / "failed.o").string(), "blob", 62,
+      [&](const imagin::codegen::DataSink &sink) {
+        sink("half");
+        error = "the scene could not be written";
+        return false;
+      },
+      size, error));
+  EXPECT_EQ(error, "the scene could not be written");
+  EXPECT_FALSE(fs::exists(dir / "failed.o"));
   fs::remove_all(dir);
 }
 

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -369,4 +370,48 @@ TEST(SceneSerialize, DroppingIsIgnoredForBytesOutsideAFileMapping) {
     ASSERT_TRUE(deserializeScene(bytes, back, error, ReadBytes::DropPages)) << error;
     EXPECT_EQ(serializeScene(back), bytes) << pass;
   }
+}
+
+// The render executable's data object is written from the scene a piece at a
+// time: the pieces, joined, are serializeScene's bytes, and none is much
+// above a megabyte (the writer hands its buffer on at the end of an object
+// once it holds 1 MiB; a sphere is about 200 bytes).
+TEST(SceneSerialize, PiecesJoinToTheWholeAndStaySmall) {
+  const Scene s = manySpheres(60000);
+  const std::string whole = serializeScene(s);
+  ASSERT_GT(whole.size(), size_t(12) << 20);
+  std::string joined;
+  size_t pieces = 0, largest = 0;
+  uint64_t written = 0;
+  ASSERT_TRUE(serializeScene(
+      s,
+      [&](std::string_view piece) {
+        joined.append(piece);
+        ++pieces;
+        largest = std::max(largest, piece.size());
+        return true;
+      },
+      written));
+  EXPECT_EQ(joined, whole);
+  EXPECT_EQ(written, whole.size());
+  EXPECT_GE(pieces, whole.size() >> 20);
+  EXPECT_GE(largest, size_t(1) << 20);
+  EXPECT_LE(largest, (size_t(1) << 20) + 4096);
+}
+
+// A sink that refuses (a full disk) is not offered the rest, and the call
+// says it failed; the count is still of every byte.
+TEST(SceneSerialize, ARefusingSinkStopsThePieces) {
+  const Scene s = manySpheres(20000);
+  int offered = 0;
+  uint64_t written = 0;
+  EXPECT_FALSE(serializeScene(
+      s,
+      [&](std::string_view) {
+        ++offered;
+        return false;
+      },
+      written));
+  EXPECT_EQ(offered, 1);
+  EXPECT_EQ(written, serializeScene(s).size());
 }
