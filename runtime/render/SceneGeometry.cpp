@@ -468,15 +468,19 @@ void SceneGeometry::buildObjects(size_t count, ObjectAt objectAt, bool keepRange
   bvh_.build(boxes);
 }
 
+void SceneGeometry::build(const ObjectList &objects, const Warn &warn) {
+  buildObjects(objects.size(), [&](size_t i) -> const Object & { return objects[i]; }, false, warn);
+}
+
 void SceneGeometry::build(const std::vector<Object> &objects, const Warn &warn) {
   buildObjects(objects.size(), [&](size_t i) -> const Object & { return objects[i]; }, false, warn);
 }
 
-void SceneGeometry::buildLeaves(const std::vector<Object> &objects) {
+void SceneGeometry::buildLeaves(const ObjectList &objects) {
   buildObjects(objects.size(), [&](size_t i) -> const Object & { return objects[i]; }, false, {}, false);
 }
 
-void SceneGeometry::buildFixed(const std::vector<Object> &objects, const Warn &warn) {
+void SceneGeometry::buildFixed(const ObjectList &objects, const Warn &warn) {
   buildObjects(objects.size(), [&](size_t i) -> const Object & { return objects[i]; }, true, warn);
 }
 

@@ -173,10 +173,11 @@ public:
 
   // Builds from the scene's objects (which must outlive this). Degenerate or
   // unsupported objects are reported through `warn` and skipped.
-  void build(const std::vector<Object> &objects, const Warn &warn);
+  void build(const ObjectList &objects, const Warn &warn);
+  void build(const std::vector<Object> &objects, const Warn &warn);   // the same, from a vector
   // The same, keeping which leaves each object gave (objectLeaves): the
   // fixed part of an animation's frames.
-  void buildFixed(const std::vector<Object> &objects, const Warn &warn);
+  void buildFixed(const ObjectList &objects, const Warn &warn);
   // Builds frame.order's moving objects; nearest() and transmittance() also
   // see *frame.fixed (built by buildFixed), which must outlive this and not
   // be rebuilt meanwhile.
@@ -184,7 +185,7 @@ public:
   // Only the leaves (shapes, materials, which leaf shades which), without the
   // sphere set's tree or the top-level BVH: enough for leaves() (the tracer
   // features of a scene, chosen at compile time), not for queries.
-  void buildLeaves(const std::vector<Object> &objects);
+  void buildLeaves(const ObjectList &objects);
 
   // After buildFixed or buildFrame, the leaves of the i-th object built
   // from: ownLeaves()[first, first + count).

@@ -12,6 +12,7 @@
 #include "runtime/math/Vec3.h"
 #include "runtime/scene/HeapVector.h"
 #include "runtime/scene/InlineVector.h"
+#include "runtime/scene/SegmentedVector.h"
 #include "runtime/scene/SharedValue.h"
 
 #include <cstdint>
@@ -242,10 +243,14 @@ struct Object {
 
 // ---------------------------------------------------------------- the scene
 
+// The scene's objects: they never move as a script adds more
+// (SegmentedVector.h), so a loop of 10^6 spheres is not copied at each growth.
+using ObjectList = SegmentedVector<Object>;
+
 struct Scene {
   std::optional<Camera> camera;
   std::vector<Light> lights;
-  std::vector<Object> objects;
+  ObjectList objects;
   Background background;
   std::vector<Fog> fogs;                 // at most one fog and one ground fog in practice
   // What the scene uses, so the renderer and code generator skip the rest.

@@ -35,14 +35,6 @@ void SceneConverter::addItem(const Node &n, Scene &scene) {
     std::optional<Built> b = object(n);
     if (b) {
       finalize(b->obj, b->flags, Inherited{});
-      // A large scene's objects grow by half, not double: the heap keeps
-      // what is freed (runtime/platform/HugePages.h), and the blocks a
-      // doubling vector outgrows, together, are always smaller than its next
-      // one, so none is reused; grown by half, the ones before last join
-      // into a hole the next fits in. 10^6 spheres: 350 -> 316 MB resident
-      // by the script's end, 372 -> 340 MB at --jit's peak.
-      if (scene.objects.size() == scene.objects.capacity() && scene.objects.capacity() >= 4096)
-        scene.objects.reserve(scene.objects.capacity() + scene.objects.capacity() / 2);
       scene.objects.push_back(std::move(b->obj));
     }
     return;

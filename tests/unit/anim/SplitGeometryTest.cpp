@@ -37,7 +37,7 @@ torus { [0, 2, 2], Oz, 0.6, 0.1 }
 
 struct Split {
   Scene scene;                       // every object, in render order
-  std::vector<Object> fixedObjects;  // copies of the static ones
+  ObjectList fixedObjects;  // copies of the static ones
   std::vector<bool> isFixed;
   FrameObjects frame;
   SceneGeometry fixed, moving, whole;

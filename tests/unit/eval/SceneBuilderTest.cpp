@@ -354,17 +354,18 @@ TEST(SceneBuilder, ValueChecks) {
   }, "the positions of a surface of revolution's points must increase: point 3 is at 0.4, after 0.5");
 }
 
-// A large scene's objects grow by half, not double (SceneItems.cpp: the heap
-// keeps freed blocks, and only growth by half lets it reuse them): 8193
-// objects sit in room for 9216 (4096, 6144, 9216), where doubling gives 16384.
-TEST(SceneBuilder, ALargeScenesObjectsGrowByHalf) {
+// A large scene's objects are not moved as the script adds them, and leave at
+// most one segment unused (runtime/scene/SegmentedVector.h): 8193 objects sit
+// in room for fewer than 8193 + a segment, where a std::vector that doubled
+// had 16384 and one grown by half 9216.
+TEST(SceneBuilder, ALargeScenesObjectsLeaveLittleUnused) {
   Events e;
   const int n = 8193;
   for (int i = 0; i < n; ++i) e.sphere(Field::None, {double(i), 0, 0}, 0.25);
   Scene s = e.finish();
   EXPECT_TRUE(e.cap.errors.empty()) << e.cap.firstError();
   ASSERT_EQ(s.objects.size(), size_t(n));
-  EXPECT_LE(s.objects.capacity(), size_t(n) * 3 / 2);
+  EXPECT_LT(s.objects.capacity(), size_t(n) + ObjectList::segmentLimit());
   for (int i : {0, 4095, 4096, 6144, n - 1}) EXPECT_EQ(s.objects[size_t(i)].points[0].x, double(i)) << i;
 }
 

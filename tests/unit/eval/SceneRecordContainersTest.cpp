@@ -269,7 +269,7 @@ TEST(SceneRecords, ALoopsSphereCostsItsRecordAndOneSolidLayer) {
     EXPECT_EQ(o.children.begin(), nullptr);
     EXPECT_EQ(o.bumps.begin(), nullptr);
   }
-  // The objects' vector grows by doubling: its unused tail is not a sphere's.
+  // The objects' list's unused tail (under one segment) is not a sphere's.
   double slack = double(s.objects.capacity() - s.objects.size()) * sizeof(Object);
   double perSphere = (double(after - before) - slack) / n;
   std::printf("[records] %d spheres: %.1f bytes a sphere (record %zu, layer %zu)\n", n, perSphere, sizeof(Object),
