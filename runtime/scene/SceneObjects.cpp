@@ -5,6 +5,8 @@
 #include "runtime/abi/ScriptErrors.h"
 #include "runtime/scene/SceneConvert.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <string>
 
@@ -138,7 +140,14 @@ void SceneConverter::modifiers(const Node &n, Built &b, bool isInstance) {
   Object &o = b.obj;
   // Own transforms in the order written; an instance's come after the
   // declared object's own.
-  o.worldFromObject = transforms_(o.worldFromObject->then(transformsOf(n)));
+  // (Skipped for an identity without transforms of its own, most of a loop's
+  // objects: the identity composed with the identity is the identity bit for
+  // bit, and composing and storing it were about 5% of evaluating
+  // bench/scenes/spheres_1e5.img.)
+  const bool ownTransforms = std::any_of(n.children.begin(), n.children.end(),
+                                         [](const auto &c) { return c->field == Field::TransformField; });
+  if (ownTransforms || o.worldFromObject.shared())
+    o.worldFromObject = transforms_(o.worldFromObject->then(transformsOf(n)));
   const Node *mat = nullptr;
   for (const Node *c : n.childrenOf(Field::MaterialField)) mat = c;   // the last one wins
   if (mat) {
@@ -424,7 +433,9 @@ std::optional<SceneConverter::Built> SceneConverter::geometry(const Node &n) {
 
 void SceneConverter::finalize(Object &o, Flags &f, const Inherited &parent) {
   Transform own = o.worldFromObject;
-  o.worldFromObject = transforms_(own.then(parent.world));
+  // (As in modifiers: an identity under an identity stays the default.)
+  if (o.worldFromObject.shared() || !SharedValue<Transform>::isDefaultValue(parent.world))
+    o.worldFromObject = transforms_(own.then(parent.world));
   if (!o.hasMaterial && parent.material) {
     o.material = *parent.material;
     o.hasMaterial = true;
