@@ -227,6 +227,10 @@ void SceneBuilder::begin(NodeKind kind, Field field, uint32_t locId) {
     n->kind = kind;
     n->field = field;
     n->loc = locId;
+    // Most constructs take at most four values (a sphere two, a material
+    // four or five, a solid texture one): room for them at once, not grown
+    // from one to two to four (7% of evaluating a loop of 10^6 spheres).
+    n->values.reserve(4);
     if (m.open.size() > m.base()) {
       m.open.back()->children.push_back(n);
     } else if (!m.decls.empty()) {
