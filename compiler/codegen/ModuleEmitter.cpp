@@ -187,10 +187,7 @@ std::unique_ptr<llvm::Module> emitModule(llvm::LLVMContext &context, const ir::M
       const Scene &scene = *plan.scene;
       if (!writeDataObject(
               plan.sceneObjectPath, kEmbeddedSceneSymbol, plan.sceneObjectMachine,
-              [&](const DataSink &sink) {
-                uint64_t serialized = 0;   // the sink counts them too: sceneSize
-                return serializeSceneForEmbedding(scene, sink, serialized, error);
-              },
+              [&](const DataSink &sink) { return serializeSceneForEmbedding(scene, sink, error); },
               sceneSize, error))
         return nullptr;
       report.wroteSceneObject = true;

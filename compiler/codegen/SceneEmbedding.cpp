@@ -28,9 +28,9 @@ bool serializeSceneForEmbedding(const Scene &scene, std::string &bytes, std::str
 }
 
 bool serializeSceneForEmbedding(const Scene &scene, const std::function<bool(std::string_view)> &sink,
-                                uint64_t &written, std::string &error) {
-  written = 0;
+                                std::string &error) {
 #ifdef IMAGIN_HAVE_SCENE_SERIALIZE
+  uint64_t written = 0;
   if (serializeScene(scene, sink, written)) return true;
   error = "cannot write the scene's bytes";
   return false;

@@ -4,7 +4,6 @@
 
 #include "runtime/scene/Scene.h"
 
-#include <cstdint>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -18,9 +17,9 @@ bool canEmbedScenes();
 bool serializeSceneForEmbedding(const Scene &scene, std::string &bytes, std::string &error);
 
 // The same bytes handed to `sink` a piece at a time (SceneSerialize.h), for
-// a data object written as they come; `written` gets their count. False with
-// a message when this build cannot serialize scenes or the sink refused.
+// a data object written as they come (the sink counts them). False with a
+// message when this build cannot serialize scenes or the sink refused.
 bool serializeSceneForEmbedding(const Scene &scene, const std::function<bool(std::string_view)> &sink,
-                                uint64_t &written, std::string &error);
+                                std::string &error);
 
 } // namespace imagin::codegen
