@@ -1,6 +1,7 @@
 // renderFrames and renderTile (FrameRunner.h).
 #include "runtime/exe/FrameRunner.h"
 
+#include "runtime/exe/ExposureScenes.h"
 #include "runtime/exe/FrameScenes.h"
 #include "runtime/exe/StatsReport.h"
 #include "runtime/image/Image.h"
@@ -36,14 +37,18 @@ public:
   // `frameObjects`: the frame's static geometry and render order (FrameScenes), or null.
   bool trace(const Scene &scene, Image &image, FrameRunStats &stats,
              const FrameObjects *frameObjects = nullptr) {
+    return trace(std::vector<SceneInstant>{{&scene, frameObjects}}, image, stats);
+  }
+
+  // The instants of a motion-blurred picture's exposure (ExposureScenes), or one.
+  bool trace(const std::vector<SceneInstant> &instants, Image &image, FrameRunStats &stats) {
     RenderOptions options = settings_.render;
     options.shaders = compiled_.shaders;
-    options.frameObjects = frameObjects;
     std::string error;
     RenderStats rs;
     auto start = Clock::now();
     if (!compiled_.tracer) error = "the compiled scene names no tracer variant";
-    if (!compiled_.tracer || !renderImageWith(*compiled_.tracer, scene, options, image, error, &rs, warner())) {
+    if (!compiled_.tracer || !renderImageWith(*compiled_.tracer, instants, options, image, error, &rs, warner())) {
       reportSceneMessage(compiled_, settings_, 0, "error", error);
       return false;
     }
@@ -130,7 +135,10 @@ int renderFrames(const ImgCompiledScene &compiled, const SceneRunSettings &setti
 
   FrameTracer tracer(compiled, settings);
   const bool once = sceneIsClockIndependent(compiled, settings);
+  // A scene that never changes has no motion to blur.
+  const bool blurred = settings.motionBlurred() && !once;
   FrameScenes scenes(compiled, settings, tracer.warner());
+  ExposureScenes exposure;   // the frame's instants when blurred
   const bool verbose = !settings.render.quiet;
   Scene built;            // the scene of the current frame (unless prebuilt)
   Image picture;          // the current frame's picture
@@ -138,15 +146,23 @@ int renderFrames(const ImgCompiledScene &compiled, const SceneRunSettings &setti
     const double clock = frameClock(k, count, settings.clockFrom, settings.clockTo);
     auto frameStart = Clock::now();
     if (!once || k == range.first) {
-      if (settings.prebuilt) {
-        ++stats.sceneBuilds;
-      } else if (!scenes.build(clock, built, stats)) {
-        diagStream(settings) << "(while building frame " << k << ", clock " << clock << ")\n";
-        return 1;
+      if (blurred) {
+        if (!exposure.build(scenes, settings, clock, stats)) {
+          diagStream(settings) << "(while building frame " << k << ", clock " << clock << ")\n";
+          return 1;
+        }
+        if (!tracer.trace(exposure.instants(), picture, stats)) return 1;
+      } else {
+        if (settings.prebuilt) {
+          ++stats.sceneBuilds;
+        } else if (!scenes.build(clock, built, stats)) {
+          diagStream(settings) << "(while building frame " << k << ", clock " << clock << ")\n";
+          return 1;
+        }
+        if (!tracer.trace(settings.prebuilt ? *settings.prebuilt : built, picture, stats,
+                          scenes.frameObjects()))
+          return 1;
       }
-      if (!tracer.trace(settings.prebuilt ? *settings.prebuilt : built, picture, stats,
-                        scenes.frameObjects()))
-        return 1;
     }
     auto start = Clock::now();
     if (!sink->add(k, picture, error)) {
@@ -175,6 +191,35 @@ int renderFrames(const ImgCompiledScene &compiled, const SceneRunSettings &setti
   return 0;
 }
 
+int renderBlurredStill(const ImgCompiledScene &compiled, const SceneRunSettings &settings) {
+  FrameRunStats stats;
+  FrameTracer tracer(compiled, settings);
+  FrameScenes scenes(compiled, settings, tracer.warner());
+  ExposureScenes exposure;
+  const auto sceneStart = Clock::now();
+  if (!exposure.build(scenes, settings, settings.clock, stats)) return 1;
+  // The static objects' geometry, built once for every instant, is geometry.
+  const double sceneSeconds = secondsSince(sceneStart) - stats.geometry;
+  RenderOptions options = settings.render;
+  options.shaders = compiled.shaders;
+  std::string error;
+  RenderStats rs;
+  if (!compiled.tracer) error = "the compiled scene names no tracer variant";
+  if (!compiled.tracer || !renderWith(*compiled.tracer, exposure.instants(), options, error, &rs, tracer.warner())) {
+    reportSceneMessage(compiled, settings, 0, "error", error);
+    return 1;
+  }
+  if (settings.stats) {
+    std::ostream &out = diagStream(settings);
+    printStatTime(out, "scene", sceneSeconds);
+    printStatCount(out, "instants", uint64_t(exposure.instants().size()));
+    rs.buildSeconds += stats.geometry;
+    printRenderStats(out, rs);
+    printPeakMemory(out);
+  }
+  return 0;
+}
+
 int renderTile(const ImgCompiledScene &compiled, const SceneRunSettings &settings) {
   std::string error;
   const TileSpec spec = *settings.tile;
@@ -195,10 +240,6 @@ int renderTile(const ImgCompiledScene &compiled, const SceneRunSettings &setting
                        "cannot write '" + name + "': a tile is a .png picture (merge-tiles assembles them)");
     return 1;
   }
-  Scene built;
-  const auto sceneStart = Clock::now();
-  if (!settings.prebuilt && !buildCompiledScene(compiled, settings, built)) return 1;
-  const double sceneSeconds = settings.prebuilt ? 0.0 : secondsSince(sceneStart);
   // Only the tile's pixels are traced (RenderOptions' crop region): they are
   // those of the single render, each pixel depending only on its position.
   SceneRunSettings tile = settings;
@@ -208,8 +249,22 @@ int renderTile(const ImgCompiledScene &compiled, const SceneRunSettings &setting
   tile.render.cropHeight = rect->height;
   FrameTracer tracer(compiled, tile);
   FrameRunStats stats;
+  Scene built;
+  FrameScenes scenes(compiled, settings, tracer.warner());   // keeps the instants' static geometry
+  ExposureScenes exposure;
+  const auto sceneStart = Clock::now();
+  if (settings.motionBlurred() && !sceneIsClockIndependent(compiled, settings)) {
+    // The instants of the whole picture's exposure, as a blurred still builds them.
+    if (!exposure.build(scenes, settings, settings.clock, stats)) return 1;
+  } else if (!settings.prebuilt && !buildCompiledScene(compiled, settings, built)) {
+    return 1;
+  }
+  const double sceneSeconds = settings.prebuilt ? 0.0 : secondsSince(sceneStart) - stats.geometry;
   Image pixels;
-  if (!tracer.trace(settings.prebuilt ? *settings.prebuilt : built, pixels, stats)) return 1;
+  const bool traced = exposure.instants().empty()
+                          ? tracer.trace(settings.prebuilt ? *settings.prebuilt : built, pixels, stats)
+                          : tracer.trace(exposure.instants(), pixels, stats);
+  if (!traced) return 1;
   int bits = settings.render.pngDepth == 16 ? 16 : 8;
   TilePlacement placement{spec, settings.render.width, settings.render.height, rect->x0, rect->y0};
   const auto outputStart = Clock::now();

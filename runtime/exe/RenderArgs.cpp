@@ -138,6 +138,15 @@ RenderArgStatus parseRenderArg(int argc, char **argv, int &i, RenderArgs &args,
     if (!value(v)) return RenderArgStatus::Error;
     if (!*v) return bad("an FFmpeg encoder name", v);
     args.codec = v;
+  } else if (a == "--shutter") {
+    if (!value(v)) return RenderArgStatus::Error;
+    if (!parseNumber(v, args.shutter) || args.shutter < 0) return bad("a duration of clock, 0 or more", v);
+  } else if (a == "--motion-steps") {
+    if (!value(v)) return RenderArgStatus::Error;
+    if (!parseWhole(v, 1, RenderArgs::kMaxMotionSteps, n))
+      return bad("a whole number from 1 to 1024", v);
+    args.motionSteps = static_cast<int>(n);
+    args.motionStepsGiven = true;
   } else if (a == "--tile") {
     if (!value(v)) return RenderArgStatus::Error;
     std::string why;
@@ -155,6 +164,10 @@ RenderArgStatus parseRenderArg(int argc, char **argv, int &i, RenderArgs &args,
 bool checkRenderArgs(RenderArgs &args, std::string &error) {
   if (args.render.aaDepth > 0 && args.render.sppMax > 0) {
     error = RenderOptions::kTwoAntialiasingModes;
+    return false;
+  }
+  if (args.motionStepsGiven && !(args.shutter > 0)) {
+    error = "--motion-steps belongs to motion blur: give --shutter S too (the exposure, in clock units)";
     return false;
   }
   if (args.frames == 0) {
@@ -244,6 +257,12 @@ Animations and split renders (docs/distributed.md):
   --codec NAME      FFmpeg encoder to use (default: H.264 where possible)
   --frame-range A-B only frames A to B (numbered from 0), e.g. one machine's part
   --tile I/N        only tile I of N of the still (a PNG tile for merge-tiles)
+
+Motion blur (docs/guide.md):
+  --shutter S       each picture's exposure: S units of clock, centred on its
+                    clock (default 0: none); samples see the scene at one of
+                    --motion-steps instants spread over it
+  --motion-steps K  instants of the exposure, each a scene built (default 16)
 )";
 }
 

@@ -2,7 +2,8 @@
 // (issue 3, "Command line"): -o, --size, --spp, --depth, --threads, --clock,
 // --seed, --quiet, --stats, --max-depth, --max-loop; and those of animations and
 // split renders (issue 8, docs/distributed.md): --frames, --clock-from,
-// --clock-to, --fps, --codec, --frame-range, --tile.
+// --clock-to, --fps, --codec, --frame-range, --tile; and motion blur's
+// --shutter and --motion-steps.
 //
 // parseRenderArg handles one option so that a program with options of its own
 // (imaginc) can offer these in the same loop; parseRenderArgs is the whole
@@ -40,6 +41,15 @@ struct RenderArgs {
   bool fpsGiven = false;
   std::string codec;                     // --codec: FFmpeg encoder to force
   std::optional<TileSpec> tile;          // --tile I/N: one tile of a still
+
+  // Motion blur (render/Exposure.h): each picture's exposure lasts `shutter`
+  // (clock units, centred on its clock), seen at `motionSteps` instants.
+  // shutter 0: no motion blur.
+  double shutter = 0;
+  int motionSteps = kDefaultMotionSteps;
+  bool motionStepsGiven = false;
+  static constexpr int kDefaultMotionSteps = 16;
+  static constexpr int kMaxMotionSteps = 1024;
 };
 
 enum class RenderArgStatus { Consumed, NotARenderOption, Error };

@@ -122,6 +122,8 @@ SceneRunSettings sceneRunSettings(const RenderArgs &args) {
   s.codec = args.codec;
   s.tile = args.tile;
   s.stats = args.stats;
+  s.shutter = args.shutter;
+  s.motionSteps = args.motionSteps;
   if (const char *full = std::getenv("IMAGINC_FULL_FRAMES")) s.replayStatic = std::string_view(full) != "1";
   return s;
 }
@@ -172,6 +174,8 @@ bool buildCompiledScene(const ImgCompiledScene &compiled, const SceneRunSettings
 int runCompiledScene(const ImgCompiledScene &compiled, const SceneRunSettings &settings) {
   if (settings.frames > 0) return renderFrames(compiled, settings);
   if (settings.tile) return renderTile(compiled, settings);
+  if (settings.motionBlurred() && !sceneIsClockIndependent(compiled, settings))
+    return renderBlurredStill(compiled, settings);
   // IMAGINC_TIMING: the still's phases on the diagnostics stream, as
   // renderFrames prints an animation's.
   const bool timing = std::getenv("IMAGINC_TIMING") != nullptr;

@@ -45,6 +45,12 @@ struct SceneRunSettings {
   // the full script and build everything every frame (IMAGINC_FULL_FRAMES=1
   // on the command line, for comparison).
   bool replayStatic = true;
+  // Motion blur (render/Exposure.h): the exposure of each picture, in clock
+  // units centred on its clock, and the instants it is seen at. A scene that
+  // does not depend on clock has nothing to blur: it is built once.
+  double shutter = 0;
+  int motionSteps = 1;
+  bool motionBlurred() const { return shutter > 0 && motionSteps > 1; }
 };
 
 // The settings a command line asks for (output: as given, maybe empty).

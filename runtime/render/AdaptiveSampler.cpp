@@ -101,8 +101,7 @@ std::vector<uint8_t> adaptiveDecide(const std::vector<float> &error, const std::
   return more;
 }
 
-void renderAdaptive(const CameraModel &camera, const Integrator &integrator, const RenderOptions &options,
-                    int threads, Image &image, std::vector<uint64_t> &rays,
+void renderAdaptive(const Exposure &exposure, const RenderOptions &options, int threads, Image &image, std::vector<uint64_t> &rays,
                     const std::function<void(double)> &tick, AdaptiveResult *result) {
   const int width = image.width, height = image.height;
   const size_t pixels = size_t(width) * height;
@@ -140,7 +139,7 @@ void renderAdaptive(const CameraModel &camera, const Integrator &integrator, con
               const uint32_t split = have == 0 ? add / 2 : 0;
               Color head{0, 0, 0}, tail{0, 0, 0};
               for (uint32_t s = first; s < first + add; ++s) {
-                Color c = pixelSample(camera, integrator, sampler, x, y, s, false, counter);
+                Color c = pixelSample(exposure, sampler, x, y, s, false, counter);
                 for (int k = 0; k < 3; ++k)
                   if (!std::isfinite(c[k])) c[k] = 0;
                 (s - first < split ? head : tail) += c;

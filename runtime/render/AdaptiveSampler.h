@@ -80,8 +80,7 @@
 #pragma once
 
 #include "runtime/image/Image.h"
-#include "runtime/render/CameraModel.h"
-#include "runtime/render/Integrator.h"
+#include "runtime/render/Exposure.h"
 #include "runtime/render/Renderer.h"
 
 #include <cstdint>
@@ -128,7 +127,7 @@ std::vector<float> adaptiveEdgeError(const std::vector<Color> &mean, int width, 
 // Renders `image` (already sized) adaptively with options.sppMax and
 // options.adaptiveError. rays[rayCounterSlot(worker)] counts the rays of each worker.
 // `tick` (may be empty) gets the fraction done.
-void renderAdaptive(const CameraModel &camera, const Integrator &integrator, const RenderOptions &options,
+void renderAdaptive(const Exposure &exposure, const RenderOptions &options,
                     int threads, Image &image, std::vector<uint64_t> &rays,
                     const std::function<void(double)> &tick, AdaptiveResult *result = nullptr);
 

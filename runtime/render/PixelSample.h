@@ -4,6 +4,7 @@
 #pragma once
 
 #include "runtime/render/CameraModel.h"
+#include "runtime/render/Exposure.h"
 #include "runtime/render/Integrator.h"
 #include "runtime/render/PixelSampler.h"
 
@@ -23,6 +24,14 @@ inline Color pixelSample(const CameraModel &camera, const Integrator &integrator
   Ray ray;
   if (!camera.primaryRay(x + pix.x, y + pix.y, lens, ray)) return Color{0, 0, 0};
   return integrator.radiance(ray, sampler, s, rays);
+}
+
+// As above, at the instant of the exposure the sample's time falls in
+// (Exposure::instantOf; the only one without motion blur).
+inline Color pixelSample(const Exposure &exposure, const PixelSampler &sampler, int x, int y, uint32_t s,
+                         bool centered, uint64_t &rays) {
+  const uint32_t k = exposure.instantOf(sampler, s);
+  return pixelSample(exposure.camera(k), exposure.integrator(k), sampler, x, y, s, centered, rays);
 }
 
 } // namespace imagin

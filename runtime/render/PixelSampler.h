@@ -1,5 +1,5 @@
 // The sample stream of one pixel: every 2D dimension pair (pixel position,
-// lens, the extent of each light at each bounce) is an Owen-scrambled Sobol'
+// lens, time (Exposure.h: its x alone), the extent of each light at each bounce) is an Owen-scrambled Sobol'
 // sequence of its own (LowDiscrepancy.h), scrambled by a hash of the seed,
 // the pixel and the pair, so the picture depends on nothing else.
 #pragma once
@@ -15,7 +15,7 @@ struct PixelSampler {
   uint64_t seed = 0;
   uint32_t px = 0, py = 0;
 
-  static constexpr uint32_t kPixelPair = 0, kLensPair = 1;
+  static constexpr uint32_t kPixelPair = 0, kLensPair = 1, kTimePair = 2;
   // The pair of light `light` at bounce `depth`.
   static uint32_t lightPair(int depth, int light) { return 16 + uint32_t(depth) * 4096 + uint32_t(light); }
 
@@ -40,22 +40,23 @@ private:
   }
 
   static constexpr uint32_t kLightSlots = 4;
+  static constexpr uint32_t kFirstLightSlot = kTimePair + 1;
   static uint32_t slotOf(uint32_t pair) {
-    if (pair <= kLensPair) return pair;
+    if (pair <= kTimePair) return pair;
     const uint32_t light = pair - 16;
-    return 2 + ((light + (light >> 12)) & (kLightSlots - 1));
+    return kFirstLightSlot + ((light + (light >> 12)) & (kLightSlots - 1));
   }
 
   // Only `valid` is set when a sampler is made: the rest is read only once
   // it is true. (Subdivision makes a sampler for every point it traces;
-  // zeroing all 240 bytes was a visible part of a point's cost.)
+  // zeroing all its bytes (240 then) was a visible part of a point's cost.)
   struct Cached {
     uint64_t seed;
     uint32_t px, py, pair;
     bool valid = false;
     OwenSobolScramble scramble;
   };
-  mutable Cached cached_[2 + kLightSlots];
+  mutable Cached cached_[kFirstLightSlot + kLightSlots];
 };
 
 } // namespace imagin

@@ -5,6 +5,7 @@
 #include "runtime/platform/Seconds.h"
 #include "runtime/render/AdaptiveSampler.h"
 #include "runtime/render/CameraModel.h"
+#include "runtime/render/Exposure.h"
 #include "runtime/render/Integrator.h"
 #include "runtime/render/PixelSample.h"
 #include "runtime/render/Progress.h"
@@ -14,17 +15,44 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 namespace imagin {
 
+namespace {
+
+// What one instant of the exposure traces with: its camera, its geometry
+// (built here), and the integrator over them. Held by pointer: the
+// integrator keeps references to the other two.
+struct InstantTracer {
+  CameraModel camera;
+  SceneGeometry geometry;
+  std::unique_ptr<Integrator> integrator;
+};
+
+} // namespace
+
 bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const RenderOptions &options,
                      Image &image, std::string &error, RenderStats *stats,
                      const std::function<void(uint32_t, const std::string &)> &warn) {
-  if (!scene.camera) {
-    error = "the scene has no camera";
+  return renderImageWith(tracer, std::vector<SceneInstant>{{&scene, options.frameObjects}}, options, image, error,
+                         stats, warn);
+}
+
+bool renderImageWith(const ImgTracerVariant &tracer, const std::vector<SceneInstant> &instants,
+                     const RenderOptions &options, Image &image, std::string &error, RenderStats *stats,
+                     const std::function<void(uint32_t, const std::string &)> &warn) {
+  if (instants.empty()) {
+    error = "no scene to render";
     return false;
   }
+  for (const SceneInstant &instant : instants)
+    if (!instant.scene->camera) {
+      error = instants.size() > 1 ? "the scene has no camera at one of the exposure's instants"
+                                  : "the scene has no camera";
+      return false;
+    }
   if (options.width < 1 || options.height < 1 || options.width > 65535 || options.height > 65535 ||
       double(options.width) * options.height > double(1u << 30)) {
     error = "the picture size must be between 1x1 and 65535x65535 pixels";
@@ -68,7 +96,7 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
     RenderOptions whole = options;
     whole.cropWidth = whole.cropHeight = 0;
     Image full;
-    if (!renderImageWith(tracer, scene, whole, full, error, stats, warn)) return false;
+    if (!renderImageWith(tracer, instants, whole, full, error, stats, warn)) return false;
     image = Image(options.cropWidth, options.cropHeight);
     for (int y = 0; y < image.height; ++y)
       for (int x = 0; x < image.width; ++x) image.at(x, y) = full.at(options.cropX + x, options.cropY + y);
@@ -78,13 +106,18 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
   const int regionX = cropped ? options.cropX : 0, regionY = cropped ? options.cropY : 0;
   const int regionWidth = cropped ? options.cropWidth : options.width;
   const int regionHeight = cropped ? options.cropHeight : options.height;
-  CameraModel camera;
-  if (!camera.setup(*scene.camera, options.width, options.height, error)) return false;
+  std::vector<std::unique_ptr<InstantTracer>> tracers;
+  for (const SceneInstant &instant : instants) {
+    tracers.push_back(std::make_unique<InstantTracer>());
+    if (!tracers.back()->camera.setup(*instant.scene->camera, options.width, options.height, error)) return false;
+  }
 
   auto buildStart = std::chrono::steady_clock::now();
-  SceneGeometry geometry;
-  if (options.frameObjects) geometry.buildFrame(*options.frameObjects, warn);
-  else geometry.build(scene.objects, warn);
+  for (size_t k = 0; k < instants.size(); ++k) {
+    SceneGeometry &geometry = tracers[k]->geometry;
+    if (instants[k].frameObjects) geometry.buildFrame(*instants[k].frameObjects, warn);
+    else geometry.build(instants[k].scene->objects, warn);
+  }
   double buildSeconds = secondsSince(buildStart);
 
   auto renderStart = std::chrono::steady_clock::now();
@@ -95,10 +128,16 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
   // A subdivided picture takes about one sample a pixel where it is flat:
   // four shadow samples of a soft light per sample (not sixteen as at --spp 1).
   if (subdivided) opts.spp = 4;
-  const ImgTracerVariant *variant =
-      resolveTracer(tracer, opts.genericTracer ? kAllTracerFeatures : tracerFeaturesOf(scene, geometry), error);
-  if (!variant) return false;
-  Integrator integrator(scene, geometry, opts, *variant);
+  Exposure exposure;
+  for (size_t k = 0; k < instants.size(); ++k) {
+    InstantTracer &t = *tracers[k];
+    const Scene &scene = *instants[k].scene;
+    const ImgTracerVariant *variant =
+        resolveTracer(tracer, opts.genericTracer ? kAllTracerFeatures : tracerFeaturesOf(scene, t.geometry), error);
+    if (!variant) return false;
+    t.integrator = std::make_unique<Integrator>(scene, t.geometry, opts, *variant);
+    exposure.add(t.camera, *t.integrator);
+  }
   image = Image(regionWidth, regionHeight);
   const int threads = resolveThreadCount(options.threads);
   std::vector<uint64_t> rays(rayCounterSize(threads), 0);   // one line each (rayCounterSlot)
@@ -111,9 +150,9 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
   AdaptiveResult adaptiveResult;
   SubdivisionResult subdivisionResult;
   if (subdivided)
-    renderSubdivided(camera, integrator, opts, regionX, regionY, threads, image, rays, tick, &subdivisionResult);
+    renderSubdivided(exposure, opts, regionX, regionY, threads, image, rays, tick, &subdivisionResult);
   else if (adaptive)
-    renderAdaptive(camera, integrator, opts, threads, image, rays, tick, &adaptiveResult);
+    renderAdaptive(exposure, opts, threads, image, rays, tick, &adaptiveResult);
   else {
   TileBands bands(regionWidth, regionHeight, 16, opts.rowsFinal);
   runTiles(
@@ -129,7 +168,7 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
             Color sum{0, 0, 0};
             // One sample sits at the pixel's center; more are spread over it.
             for (int s = 0; s < spp; ++s)
-              sum += pixelSample(camera, integrator, sampler, x, y, uint32_t(s), spp == 1, counter);
+              sum += pixelSample(exposure, sampler, x, y, uint32_t(s), spp == 1, counter);
             Color c = sum / double(spp);
             for (int k = 0; k < 3; ++k)
               if (!std::isfinite(c[k])) c[k] = 0;
@@ -175,6 +214,12 @@ bool render(const Scene &scene, const RenderOptions &options, std::string &error
 bool renderWith(const ImgTracerVariant &tracer, const Scene &scene, const RenderOptions &options,
                 std::string &error, RenderStats *stats,
                 const std::function<void(uint32_t, const std::string &)> &warn) {
+  return renderWith(tracer, std::vector<SceneInstant>{{&scene, options.frameObjects}}, options, error, stats, warn);
+}
+
+bool renderWith(const ImgTracerVariant &tracer, const std::vector<SceneInstant> &instants,
+                const RenderOptions &options, std::string &error, RenderStats *stats,
+                const std::function<void(uint32_t, const std::string &)> &warn) {
   if (options.output.empty()) {
     error = "no output file given";
     return false;
@@ -184,7 +229,7 @@ bool renderWith(const ImgTracerVariant &tracer, const Scene &scene, const Render
   const int bits = options.pngDepth == 16 ? 16 : 8;
   const int threads = resolveThreadCount(options.threads);
   if (!isPngPath(options.output)) {
-    if (!renderImageWith(tracer, scene, options, image, error, stats, warn)) return false;
+    if (!renderImageWith(tracer, instants, options, image, error, stats, warn)) return false;
     const auto start = std::chrono::steady_clock::now();
     const bool written = writeImage(image, options.output, bits, error, threads);
     if (stats) stats->outputSeconds = secondsSince(start);
@@ -197,7 +242,7 @@ bool renderWith(const ImgTracerVariant &tracer, const Scene &scene, const Render
                    bits);
   RenderOptions streaming = options;
   streaming.rowsFinal = [&](int y0, int y1) { strips.rowsFinal(y0, y1); };
-  if (!renderImageWith(tracer, scene, streaming, image, error, stats, warn)) return false;
+  if (!renderImageWith(tracer, instants, streaming, image, error, stats, warn)) return false;
   const auto start = std::chrono::steady_clock::now();
   const bool written = writePngStrips(strips, options.output, error, threads);
   if (stats) stats->outputSeconds = secondsSince(start);

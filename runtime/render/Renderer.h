@@ -87,6 +87,15 @@ struct RenderStats {
   std::vector<uint32_t> adaptiveSamples;
 };
 
+// One instant of a motion-blurred picture's exposure (Exposure.h) as the
+// renderer is given it: its scene and, when its unmoving objects were built
+// once (an animation's, FrameScenes.h), their geometry and the render order
+// (as RenderOptions::frameObjects, which the instants' own replace).
+struct SceneInstant {
+  const Scene *scene = nullptr;
+  const FrameObjects *frameObjects = nullptr;
+};
+
 // Renders `scene` and writes the picture. Returns false with a message in
 // `error` when the scene cannot be rendered (no camera, a file that cannot be
 // written); warnings (degenerate objects) go to `warn`.
@@ -100,6 +109,14 @@ bool render(const Scene &scene, const RenderOptions &options, std::string &error
 // variant their module names (Integrator.h).
 bool renderWith(const ImgTracerVariant &tracer, const Scene &scene, const RenderOptions &options,
                 std::string &error, RenderStats *stats = nullptr,
+                const std::function<void(uint32_t locId, const std::string &)> &warn = {});
+
+// As renderWith(), each sample seeing one of `instants`, the scenes of equal
+// parts of the exposure in time order (motion blur, Exposure.h). Their
+// cameras must give pictures of the same size: they do, the size being the
+// options'. One instant is a still.
+bool renderWith(const ImgTracerVariant &tracer, const std::vector<SceneInstant> &instants,
+                const RenderOptions &options, std::string &error, RenderStats *stats = nullptr,
                 const std::function<void(uint32_t locId, const std::string &)> &warn = {});
 
 } // namespace imagin

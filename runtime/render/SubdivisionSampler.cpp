@@ -37,8 +37,7 @@ static_assert(kSubdivisionMaxDepth == 6, "one cell size a level");
 
 // Samples the points of the finest grid: (X, Y) counts 2^depth points a pixel.
 struct PointSampler {
-  const CameraModel &camera;
-  const Integrator &integrator;
+  const Exposure &exposure;
   uint64_t seed;
   int depth;
   double scale;   // 2^-depth: the finest grid's step in pixels
@@ -61,10 +60,13 @@ struct PointSampler {
     const Sample2 j{double(uint32_t(h >> 32)) * 0x1p-32, double(uint32_t(h)) * 0x1p-32};
     const double fx = X * scale + (j.x - 0.5) * cell * kSubdivisionJitter;
     const double fy = Y * scale + (j.y - 0.5) * cell * kSubdivisionJitter;
+    // Motion blur: the point's instant is its own time sample (Exposure.h).
+    const uint32_t instant = exposure.instantOf(ps, 0);
+    const CameraModel &camera = exposure.camera(instant);
     Sample2 lens = camera.hasDepthOfField() ? ps.get(PixelSampler::kLensPair, 0) : Sample2{0.5, 0.5};
     Ray ray;
     if (!camera.primaryRay(fx, fy, lens, ray)) return Color{0, 0, 0};
-    Color c = integrator.radiance(ray, ps, 0, rays);
+    Color c = exposure.integrator(instant).radiance(ray, ps, 0, rays);
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(c[k])) c[k] = 0;
     return c;
@@ -202,12 +204,11 @@ double subdivisionContrast(const Color &a, const Color &b, const Color &c, const
 #endif
 }
 
-void renderSubdivided(const CameraModel &camera, const Integrator &integrator, const RenderOptions &options,
-                      int x0, int y0, int threads, Image &image, std::vector<uint64_t> &rays,
+void renderSubdivided(const Exposure &exposure, const RenderOptions &options, int x0, int y0, int threads, Image &image, std::vector<uint64_t> &rays,
                       const std::function<void(double)> &tick, SubdivisionResult *result) {
   const int depth = std::clamp(options.aaDepth, 1, kSubdivisionMaxDepth);
   const uint32_t f = 1u << depth;
-  const PointSampler sample{camera, integrator, options.seed ^ kSubdivisionStream, depth, std::ldexp(1.0, -depth)};
+  const PointSampler sample{exposure, options.seed ^ kSubdivisionStream, depth, std::ldexp(1.0, -depth)};
   const int width = image.width, height = image.height;
   const int cw = width + 1, ch = height + 1;
 

@@ -37,7 +37,7 @@
 
 #include "runtime/image/Image.h"
 #include "runtime/render/CameraModel.h"
-#include "runtime/render/Integrator.h"
+#include "runtime/render/Exposure.h"
 #include "runtime/render/Renderer.h"
 
 #include <cstdint>
@@ -61,7 +61,7 @@ double subdivisionContrast(const Color &a, const Color &b, const Color &c, const
 
 // Renders the region [x0, x0 + image.width) x [y0, y0 + image.height) of the
 // picture (image already sized) with options.aaDepth and options.aaThreshold.
-void renderSubdivided(const CameraModel &camera, const Integrator &integrator, const RenderOptions &options,
+void renderSubdivided(const Exposure &exposure, const RenderOptions &options,
                       int x0, int y0, int threads, Image &image, std::vector<uint64_t> &rays,
                       const std::function<void(double)> &tick, SubdivisionResult *result = nullptr);
 
