@@ -24,9 +24,10 @@ TEST(PixelSamplerCache, EveryDrawEqualsTheUncachedSample) {
   // Light pairs that share a cache slot ((light + bounce) mod 4) as well as
   // pairs of their own.
   const uint32_t pairs[] = {PixelSampler::kPixelPair,     PixelSampler::kLensPair,
-                            PixelSampler::lightPair(0, 0), PixelSampler::lightPair(2, 1),
-                            PixelSampler::lightPair(0, 3), PixelSampler::lightPair(1, 2),
-                            PixelSampler::lightPair(0, 4), PixelSampler::lightPair(7, 9)};
+                            PixelSampler::kTimePair,      PixelSampler::lightPair(0, 0),
+                            PixelSampler::lightPair(2, 1), PixelSampler::lightPair(0, 3),
+                            PixelSampler::lightPair(1, 2), PixelSampler::lightPair(0, 4),
+                            PixelSampler::lightPair(7, 9)};
   int checked = 0;
   for (int step = 0; step < 20000; ++step) {
     // Mostly the same pixel (the cached case), sometimes a new pixel, a new
@@ -37,7 +38,7 @@ TEST(PixelSamplerCache, EveryDrawEqualsTheUncachedSample) {
     case 2: s.seed = rng() % 3; break;
     default: break;
     }
-    uint32_t pair = pairs[rng() % 8], index = rng() % 256;
+    uint32_t pair = pairs[rng() % 9], index = rng() % 256;
     Sample2 got = s.get(pair, index), want = fromScratch(s.seed, s.px, s.py, pair, index);
     ASSERT_EQ(got.x, want.x) << "step " << step;
     ASSERT_EQ(got.y, want.y) << "step " << step;
