@@ -4,7 +4,8 @@
 #
 #   tools/render-guide.sh [BUILD_DIR] [SCENE_NAME...]
 #
-# 320x240, 8 samples a pixel; fonts from the DejaVu directory
+# 320x240, 8 samples a pixel, and the options of a scene's line
+# "// render-guide: OPTIONS" (motion.img's --clock and --shutter); fonts from the DejaVu directory
 # ($GOLDEN_FONT_DIR, default /usr/share/fonts/truetype/dejavu). Each picture
 # must stay under 100 KB (checked here). Look at a picture before committing it.
 set -eu
@@ -23,7 +24,9 @@ if [ $# -eq 0 ]; then
 fi
 status=0
 for name in "$@"; do
-  "$imaginc" --jit "$scenes/$name.img" -I "$fonts" -o "$img/$name.png" --size 320x240 --spp 8 --quiet
+  extra=$(sed -n 's|^// render-guide: ||p' "$scenes/$name.img")
+  # shellcheck disable=SC2086 # the options are words
+  "$imaginc" --jit "$scenes/$name.img" -I "$fonts" -o "$img/$name.png" --size 320x240 --spp 8 $extra --quiet
   size=$(wc -c < "$img/$name.png")
   if [ "$size" -gt 102400 ]; then
     echo "render-guide: $name.png is $size bytes, over 100 KB" >&2
