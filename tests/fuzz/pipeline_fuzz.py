@@ -12,7 +12,9 @@ doubled), rendered with
 
     imaginc --jit --no-cache --size 16x12 --threads 1 --max-loop 100000
 
-(the loop limit keeps a mutated loop bound from running for minutes). A case
+(the loop limit keeps a mutated loop bound from running for minutes), a
+quarter of them motion-blurred (--clock 1 --shutter 0.5, 2 to 4 instants,
+4 samples a pixel). A case
 fails when imaginc
   - dies of a signal (a crash or an abort),
   - runs past --timeout seconds (a hang),
@@ -162,6 +164,11 @@ def main():
         cmd = [args.imaginc, '--jit', '--no-cache', '--size', '16x12', '--threads', '1', '--max-loop', '100000',
                '-I', os.path.dirname(origin), '-I', os.path.join(args.root, 'bench', 'scenes'), '-I', fonts,
                scene, '-o', picture]
+        # A quarter of the cases with motion blur: the scene built at a few
+        # instants of an exposure (each a run of the script, the static
+        # constructs replayed).
+        if rng.random() < 0.25:
+            cmd += ['--clock', '1', '--shutter', '0.5', '--motion-steps', str(rng.choice([2, 3, 4])), '--spp', '4']
         timed_out = False
         try:
             run = subprocess.run(cmd, capture_output=True, timeout=args.timeout, env=env, preexec_fn=limit_memory)
