@@ -7,24 +7,26 @@
 
 namespace imagin {
 
-bool ExposureScenes::build(FrameScenes &scenes, const SceneRunSettings &settings, double clock,
-                           FrameRunStats &stats) {
-  const std::vector<double> clocks = exposureClocks(clock, settings.shutter, settings.motionSteps);
-  scenes_.clear();
+bool ExposureScenes::build(FrameScenes &scenes, const SceneRunSettings &settings, double clock, double shutter,
+                           int steps, FrameRunStats &stats) {
+  const std::vector<double> clocks = exposureClocks(clock, shutter, steps);
+  while (scenes_.size() < clocks.size()) scenes_.push_back(std::make_unique<Scene>());
   frames_.clear();
   instants_.clear();
-  for (double at : clocks) {
-    scenes_.push_back(std::make_unique<Scene>());
-    Scene &scene = *scenes_.back();
-    if (!scenes.build(at, scene, stats)) {
-      (settings.diagnostics ? *settings.diagnostics : std::cerr)
-          << "(while building the instant at clock " << at << " of the exposure)\n";
+  for (size_t k = 0; k < clocks.size(); ++k) {
+    Scene &scene = *scenes_[k];
+    if (!scenes.build(clocks[k], scene, stats)) {
+      if (clocks.size() > 1)
+        (settings.diagnostics ? *settings.diagnostics : std::cerr)
+            << "(while building the instant at clock " << clocks[k] << " of the exposure)\n";
       return false;
     }
-    // FrameScenes describes only the scene it built last: each instant keeps its own copy.
     const FrameObjects *frame = scenes.frameObjects();
-    frames_.push_back(frame ? std::make_unique<FrameObjects>(*frame) : nullptr);
-    instants_.push_back({&scene, frames_.back().get()});
+    if (frame && k + 1 < clocks.size()) {
+      frames_.push_back(std::make_unique<FrameObjects>(*frame));
+      frame = frames_.back().get();
+    }
+    instants_.push_back({&scene, frame});
   }
   return true;
 }

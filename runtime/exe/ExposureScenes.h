@@ -2,6 +2,7 @@
 // script run at each instant's clock, through FrameScenes, so that the
 // constructs that do not depend on clock are built into geometry once for
 // every instant of every frame, and only the moving objects once an instant.
+// An exposure of one instant is a frame as FrameScenes alone builds it.
 #pragma once
 
 #include "runtime/exe/FrameScenes.h"
@@ -14,17 +15,23 @@ namespace imagin {
 
 class ExposureScenes {
 public:
-  // Builds the scenes of the exposure centred on `clock` (the settings'
-  // shutter and motion steps, exposureClocks), replacing those built before.
-  // False after printing errors (the instant's clock is named).
-  bool build(FrameScenes &scenes, const SceneRunSettings &settings, double clock, FrameRunStats &stats);
+  // Builds the scenes of the exposure of `shutter` centred on `clock`, at
+  // `steps` instants (exposureClocks; one instant, `clock`, for shutter 0),
+  // replacing those built before. False after printing errors (the instant's
+  // clock is named when there are several).
+  bool build(FrameScenes &scenes, const SceneRunSettings &settings, double clock, double shutter, int steps,
+             FrameRunStats &stats);
 
   // The instants built, in time order; valid until the next build.
   const std::vector<SceneInstant> &instants() const { return instants_; }
 
 private:
   // Held by pointer: the instants and the frame objects point into them.
+  // Kept from one build to the next (a scene is rebuilt in place, as an
+  // animation's frames are).
   std::vector<std::unique_ptr<Scene>> scenes_;
+  // Each instant's render order but the last's, which is FrameScenes' own
+  // (it describes only the scene it built last): no copy for one instant.
   std::vector<std::unique_ptr<FrameObjects>> frames_;
   std::vector<SceneInstant> instants_;
 };

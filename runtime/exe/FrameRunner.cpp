@@ -135,33 +135,25 @@ int renderFrames(const ImgCompiledScene &compiled, const SceneRunSettings &setti
 
   FrameTracer tracer(compiled, settings);
   const bool once = sceneIsClockIndependent(compiled, settings);
-  // A scene that never changes has no motion to blur.
-  const bool blurred = settings.motionBlurred() && !once;
+  // A scene that never changes has no motion to blur: one instant a frame.
+  const double shutter = settings.motionBlurred() && !once ? settings.shutter : 0;
   FrameScenes scenes(compiled, settings, tracer.warner());
-  ExposureScenes exposure;   // the frame's instants when blurred
+  ExposureScenes exposure;   // the scenes of the current frame (unless prebuilt)
   const bool verbose = !settings.render.quiet;
-  Scene built;            // the scene of the current frame (unless prebuilt)
   Image picture;          // the current frame's picture
   for (int64_t k = range.first; k <= range.last; ++k) {
     const double clock = frameClock(k, count, settings.clockFrom, settings.clockTo);
     auto frameStart = Clock::now();
     if (!once || k == range.first) {
-      if (blurred) {
-        if (!exposure.build(scenes, settings, clock, stats)) {
+      if (settings.prebuilt) {
+        ++stats.sceneBuilds;
+        if (!tracer.trace(*settings.prebuilt, picture, stats)) return 1;
+      } else {
+        if (!exposure.build(scenes, settings, clock, shutter, settings.motionSteps, stats)) {
           diagStream(settings) << "(while building frame " << k << ", clock " << clock << ")\n";
           return 1;
         }
         if (!tracer.trace(exposure.instants(), picture, stats)) return 1;
-      } else {
-        if (settings.prebuilt) {
-          ++stats.sceneBuilds;
-        } else if (!scenes.build(clock, built, stats)) {
-          diagStream(settings) << "(while building frame " << k << ", clock " << clock << ")\n";
-          return 1;
-        }
-        if (!tracer.trace(settings.prebuilt ? *settings.prebuilt : built, picture, stats,
-                          scenes.frameObjects()))
-          return 1;
       }
     }
     auto start = Clock::now();
@@ -197,7 +189,7 @@ int renderBlurredStill(const ImgCompiledScene &compiled, const SceneRunSettings 
   FrameScenes scenes(compiled, settings, tracer.warner());
   ExposureScenes exposure;
   const auto sceneStart = Clock::now();
-  if (!exposure.build(scenes, settings, settings.clock, stats)) return 1;
+  if (!exposure.build(scenes, settings, settings.clock, settings.shutter, settings.motionSteps, stats)) return 1;
   // The static objects' geometry, built once for every instant, is geometry.
   const double sceneSeconds = secondsSince(sceneStart) - stats.geometry;
   RenderOptions options = settings.render;
@@ -255,7 +247,8 @@ int renderTile(const ImgCompiledScene &compiled, const SceneRunSettings &setting
   const auto sceneStart = Clock::now();
   if (settings.motionBlurred() && !sceneIsClockIndependent(compiled, settings)) {
     // The instants of the whole picture's exposure, as a blurred still builds them.
-    if (!exposure.build(scenes, settings, settings.clock, stats)) return 1;
+    if (!exposure.build(scenes, settings, settings.clock, settings.shutter, settings.motionSteps, stats))
+      return 1;
   } else if (!settings.prebuilt && !buildCompiledScene(compiled, settings, built)) {
     return 1;
   }
