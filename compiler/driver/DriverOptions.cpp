@@ -79,7 +79,7 @@ Animations and split renders (--jit, and the compiled executable; docs/distribut
   --frame-range A-B render only frames A to B (numbered from 0)
   --tile I/N        render tile I of N of the still (merge with merge-tiles)
 
-Motion blur (--jit, and the compiled executable; docs/guide.md):
+Motion blur (--jit, and the compiled executable; docs/animation.md):
   --shutter S       each picture's exposure: S units of clock, centred on its
                     clock (default 0: none); samples see the scene at one of
                     --motion-steps instants spread over it

@@ -258,7 +258,7 @@ Animations and split renders (docs/distributed.md):
   --frame-range A-B only frames A to B (numbered from 0), e.g. one machine's part
   --tile I/N        only tile I of N of the still (a PNG tile for merge-tiles)
 
-Motion blur (docs/guide.md):
+Motion blur (docs/animation.md):
   --shutter S       each picture's exposure: S units of clock, centred on its
                     clock (default 0: none); samples see the scene at one of
                     --motion-steps instants spread over it

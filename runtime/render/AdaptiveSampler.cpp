@@ -101,8 +101,9 @@ std::vector<uint8_t> adaptiveDecide(const std::vector<float> &error, const std::
   return more;
 }
 
-void renderAdaptive(const Exposure &exposure, const RenderOptions &options, int threads, Image &image, std::vector<uint64_t> &rays,
-                    const std::function<void(double)> &tick, AdaptiveResult *result) {
+void renderAdaptive(const Exposure &exposure, const RenderOptions &options, int threads, Image &image,
+                    std::vector<uint64_t> &rays, const std::function<void(double)> &tick,
+                    AdaptiveResult *result) {
   const int width = image.width, height = image.height;
   const size_t pixels = size_t(width) * height;
   const uint32_t sppMax = uint32_t(std::max(1, options.sppMax));

@@ -1,7 +1,8 @@
 // The sample stream of one pixel: every 2D dimension pair (pixel position,
-// lens, time (Exposure.h: its x alone), the extent of each light at each bounce) is an Owen-scrambled Sobol'
-// sequence of its own (LowDiscrepancy.h), scrambled by a hash of the seed,
-// the pixel and the pair, so the picture depends on nothing else.
+// lens, time (its x alone: Exposure.h), the extent of each light at each
+// bounce) is an Owen-scrambled Sobol' sequence of its own (LowDiscrepancy.h),
+// scrambled by a hash of the seed, the pixel and the pair, so the picture
+// depends on nothing else.
 #pragma once
 
 #include "runtime/math/Hash.h"
@@ -21,8 +22,8 @@ struct PixelSampler {
 
   Sample2 get(uint32_t pair, uint32_t index) const {
     // A pair's seeds (four 64-bit hashes) are the same for every sample of the
-    // pixel: they are kept for the pixel's later samples, the pixel and lens
-    // pairs in slots of their own, the lights' in a few slots keyed by
+    // pixel: they are kept for the pixel's later samples, the pixel, lens and
+    // time pairs in slots of their own, the lights' in a few slots keyed by
     // (light + bounce). The pixel and lens pairs' were about 8% of a Whitted
     // render at 4 spp; a soft light's, hashed afresh for every shadow sample,
     // 6-7% of bench/scenes/soft_dof_fog.img at 64 spp. The cache only skips

@@ -204,8 +204,9 @@ double subdivisionContrast(const Color &a, const Color &b, const Color &c, const
 #endif
 }
 
-void renderSubdivided(const Exposure &exposure, const RenderOptions &options, int x0, int y0, int threads, Image &image, std::vector<uint64_t> &rays,
-                      const std::function<void(double)> &tick, SubdivisionResult *result) {
+void renderSubdivided(const Exposure &exposure, const RenderOptions &options, int x0, int y0, int threads,
+                      Image &image, std::vector<uint64_t> &rays, const std::function<void(double)> &tick,
+                      SubdivisionResult *result) {
   const int depth = std::clamp(options.aaDepth, 1, kSubdivisionMaxDepth);
   const uint32_t f = 1u << depth;
   const PointSampler sample{exposure, options.seed ^ kSubdivisionStream, depth, std::ldexp(1.0, -depth)};

@@ -61,8 +61,8 @@ double subdivisionContrast(const Color &a, const Color &b, const Color &c, const
 
 // Renders the region [x0, x0 + image.width) x [y0, y0 + image.height) of the
 // picture (image already sized) with options.aaDepth and options.aaThreshold.
-void renderSubdivided(const Exposure &exposure, const RenderOptions &options,
-                      int x0, int y0, int threads, Image &image, std::vector<uint64_t> &rays,
-                      const std::function<void(double)> &tick, SubdivisionResult *result = nullptr);
+void renderSubdivided(const Exposure &exposure, const RenderOptions &options, int x0, int y0, int threads,
+                      Image &image, std::vector<uint64_t> &rays, const std::function<void(double)> &tick,
+                      SubdivisionResult *result = nullptr);
 
 } // namespace imagin
