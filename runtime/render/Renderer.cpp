@@ -106,6 +106,11 @@ bool renderImageWith(const ImgTracerVariant &tracer, const std::vector<SceneInst
   const int regionX = cropped ? options.cropX : 0, regionY = cropped ? options.cropY : 0;
   const int regionWidth = cropped ? options.cropWidth : options.width;
   const int regionHeight = cropped ? options.cropHeight : options.height;
+  // Subdivision splits squares on spatial contrast: each of its points sees
+  // one instant, and a pixel keeps the instants its few points drew.
+  if (subdivided && instants.size() > 1 && warn)
+    warn(0, "--aa-depth traces one instant of the exposure a point and does not average the motion blur over "
+            "time; use --spp or --spp-max for a smooth blur");
   std::vector<std::unique_ptr<InstantTracer>> tracers;
   for (const SceneInstant &instant : instants) {
     tracers.push_back(std::make_unique<InstantTracer>());

@@ -157,7 +157,17 @@ TEST(MotionBlur, AdaptiveAndSubdivisionSamplingSeeTheInstantsToo) {
   RenderOptions subdivided = small(1);
   subdivided.aaDepth = 2;
   for (const RenderOptions &o : {adaptive, subdivided}) {
-    Image img = renderInstants({&here, &gone}, o);
+    std::vector<std::string> warnings;
+    Image img;
+    std::string error;
+    ASSERT_TRUE(renderImageWith(img_tracer_dispatch, {{&here, nullptr}, {&gone, nullptr}}, o, img, error, nullptr,
+                                [&](uint32_t, const std::string &w) { warnings.push_back(w); }))
+        << error;
+    // Subdivision says that it does not average over time.
+    EXPECT_EQ(warnings.size(), o.aaDepth > 0 ? 1u : 0u);
+    if (!warnings.empty()) {
+      EXPECT_NE(warnings[0].find("--spp"), std::string::npos) << warnings[0];
+    }
     // Neither instant alone: some samples saw the sphere, some did not.
     EXPECT_GT(img.at(24, 16).x, 0.1 * full);
     EXPECT_LT(img.at(24, 16).x, 0.9 * full);
