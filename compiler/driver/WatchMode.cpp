@@ -3,6 +3,7 @@
 #include "compiler/driver/Backend.h"
 #include "compiler/driver/FileWatcher.h"
 #include "compiler/driver/Pipeline.h"
+#include "runtime/exe/ExposureScenes.h"
 #include "runtime/exe/SceneRunner.h"
 #include "runtime/image/Image.h"
 #include "runtime/render/RenderImage.h"
@@ -150,15 +151,27 @@ private:
     settings.render.quiet = true;
     settings.render.shaders = compiled->descriptor().shaders;
     const ImgCompiledScene &descriptor = compiled->descriptor();
-    Scene built;
-    const Scene *scene = compiled->staticScene();
-    if (!scene) {
-      if (!buildCompiledScene(descriptor, settings, built)) return 1;
-      scene = &built;
-    }
     auto warn = [&](uint32_t loc, const std::string &msg) {
       reportSceneMessage(descriptor, settings, loc, "warning", msg);
     };
+    // What the render sees: the static scene, the scene built at the clock,
+    // or a motion-blurred exposure's instants, built as a single render
+    // builds them (so the last picture is that render's, pixel for pixel).
+    Scene built;
+    FrameScenes frames(descriptor, settings, warn);   // holds the instants' static geometry
+    ExposureScenes exposure;
+    std::vector<SceneInstant> instants;
+    if (const Scene *scene = compiled->staticScene()) {
+      instants = {{scene, nullptr}};
+    } else if (settings.motionBlurred()) {
+      FrameRunStats ignored;
+      if (!exposure.build(frames, settings, settings.clock, settings.shutter, settings.motionSteps, ignored))
+        return 1;
+      instants = exposure.instants();
+    } else {
+      if (!buildCompiledScene(descriptor, settings, built)) return 1;
+      instants = {{&built, nullptr}};
+    }
     const int width = settings.render.width, height = settings.render.height;
     const int bits = settings.render.pngDepth == 16 ? 16 : 8;
     const int threads = resolveThreadCount(settings.render.threads);
@@ -172,7 +185,7 @@ private:
     coarse.aaDepth = 0;
     auto start = Clock::now();
     Image picture;
-    if (!renderImage(*scene, coarse, picture, error, nullptr, warn) ||
+    if (!renderImage(instants, coarse, picture, error, nullptr, warn) ||
         !writeImage(enlarge(picture, width, height), output_, bits, error, threads)) {
       reportSceneMessage(descriptor, settings, 0, "error", error);
       return 1;
@@ -182,7 +195,7 @@ private:
     if (gStopRequested || watcher_.changed()) return 0;   // the next rebuild supersedes it
 
     start = Clock::now();
-    if (!renderImage(*scene, settings.render, picture, error, nullptr, {}) ||
+    if (!renderImage(instants, settings.render, picture, error, nullptr, {}) ||
         !writeImage(picture, output_, bits, error, threads)) {
       reportSceneMessage(descriptor, settings, 0, "error", error);
       return 1;

@@ -16,7 +16,12 @@ bool renderImageWith(const ImgTracerVariant &tracer, const Scene &scene, const R
                      Image &image, std::string &error, RenderStats *stats = nullptr,
                      const std::function<void(uint32_t locId, const std::string &)> &warn = {});
 
-// As renderImageWith(), over the instants of an exposure (renderWith in Renderer.h).
+// As renderImage(), over the instants of an exposure (renderWith in Renderer.h).
+bool renderImage(const std::vector<SceneInstant> &instants, const RenderOptions &options, Image &image,
+                 std::string &error, RenderStats *stats = nullptr,
+                 const std::function<void(uint32_t locId, const std::string &)> &warn = {});
+
+// As renderImageWith(), over the instants of an exposure.
 bool renderImageWith(const ImgTracerVariant &tracer, const std::vector<SceneInstant> &instants,
                      const RenderOptions &options, Image &image, std::string &error, RenderStats *stats = nullptr,
                      const std::function<void(uint32_t locId, const std::string &)> &warn = {});

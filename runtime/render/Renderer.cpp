@@ -204,11 +204,17 @@ bool renderImageWith(const ImgTracerVariant &tracer, const std::vector<SceneInst
 
 // render() and renderImage() pick the variant at run time: they reference the
 // dispatcher, hence all sixteen variants. Render executables call the *With
-// forms only, so that --gc-sections drops these two and the variants their
+// forms only, so that --gc-sections drops these three and the variants their
 // module does not name.
 bool renderImage(const Scene &scene, const RenderOptions &options, Image &image, std::string &error,
                  RenderStats *stats, const std::function<void(uint32_t, const std::string &)> &warn) {
   return renderImageWith(img_tracer_dispatch, scene, options, image, error, stats, warn);
+}
+
+bool renderImage(const std::vector<SceneInstant> &instants, const RenderOptions &options, Image &image,
+                 std::string &error, RenderStats *stats,
+                 const std::function<void(uint32_t, const std::string &)> &warn) {
+  return renderImageWith(img_tracer_dispatch, instants, options, image, error, stats, warn);
 }
 
 bool render(const Scene &scene, const RenderOptions &options, std::string &error, RenderStats *stats,
