@@ -157,21 +157,13 @@ private:
     // What the render sees: the static scene, the scene built at the clock,
     // or a motion-blurred exposure's instants, built as a single render
     // builds them (so the last picture is that render's, pixel for pixel).
+    settings.prebuilt = compiled->staticScene();
     Scene built;
-    FrameScenes frames(descriptor, settings, warn);   // holds the instants' static geometry
+    FrameScenes frames(descriptor, settings, warn);
     ExposureScenes exposure;
-    std::vector<SceneInstant> instants;
-    if (const Scene *scene = compiled->staticScene()) {
-      instants = {{scene, nullptr}};
-    } else if (settings.motionBlurred()) {
-      FrameRunStats ignored;
-      if (!exposure.build(frames, settings, settings.clock, settings.shutter, settings.motionSteps, ignored))
-        return 1;
-      instants = exposure.instants();
-    } else {
-      if (!buildCompiledScene(descriptor, settings, built)) return 1;
-      instants = {{&built, nullptr}};
-    }
+    FrameRunStats ignored;
+    const std::vector<SceneInstant> instants = stillInstants(descriptor, settings, frames, exposure, built, ignored);
+    if (instants.empty()) return 1;
     const int width = settings.render.width, height = settings.render.height;
     const int bits = settings.render.pngDepth == 16 ? 16 : 8;
     const int threads = resolveThreadCount(settings.render.threads);

@@ -31,4 +31,16 @@ bool ExposureScenes::build(FrameScenes &scenes, const SceneRunSettings &settings
   return true;
 }
 
+std::vector<SceneInstant> stillInstants(const ImgCompiledScene &compiled, const SceneRunSettings &settings,
+                                        FrameScenes &frames, ExposureScenes &exposure, Scene &built,
+                                        FrameRunStats &stats) {
+  if (settings.prebuilt) return {{settings.prebuilt, nullptr}};
+  if (settings.motionBlurred() && !sceneIsClockIndependent(compiled, settings)) {
+    if (!exposure.build(frames, settings, settings.clock, settings.shutter, settings.motionSteps, stats)) return {};
+    return exposure.instants();
+  }
+  if (!buildCompiledScene(compiled, settings, built)) return {};
+  return {{&built, nullptr}};
+}
+
 } // namespace imagin

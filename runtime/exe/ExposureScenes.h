@@ -36,4 +36,13 @@ private:
   std::vector<SceneInstant> instants_;
 };
 
+// The instants a still at settings.clock is rendered from: the prebuilt
+// scene; the exposure's, built by `exposure` over `frames`, when motion blur
+// is asked for and the scene depends on clock; else the scene built at the
+// clock into `built`. `frames`, `exposure` and `built` hold what the instants
+// point to. Empty after printing errors.
+std::vector<SceneInstant> stillInstants(const ImgCompiledScene &compiled, const SceneRunSettings &settings,
+                                        FrameScenes &frames, ExposureScenes &exposure, Scene &built,
+                                        FrameRunStats &stats);
+
 } // namespace imagin

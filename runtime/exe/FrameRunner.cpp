@@ -241,23 +241,16 @@ int renderTile(const ImgCompiledScene &compiled, const SceneRunSettings &setting
   tile.render.cropHeight = rect->height;
   FrameTracer tracer(compiled, tile);
   FrameRunStats stats;
+  // The scene (or a blurred exposure's instants) as the whole still builds it.
   Scene built;
-  FrameScenes scenes(compiled, settings, tracer.warner());   // keeps the instants' static geometry
+  FrameScenes scenes(compiled, settings, tracer.warner());
   ExposureScenes exposure;
   const auto sceneStart = Clock::now();
-  if (settings.motionBlurred() && !sceneIsClockIndependent(compiled, settings)) {
-    // The instants of the whole picture's exposure, as a blurred still builds them.
-    if (!exposure.build(scenes, settings, settings.clock, settings.shutter, settings.motionSteps, stats))
-      return 1;
-  } else if (!settings.prebuilt && !buildCompiledScene(compiled, settings, built)) {
-    return 1;
-  }
+  const std::vector<SceneInstant> instants = stillInstants(compiled, settings, scenes, exposure, built, stats);
+  if (instants.empty()) return 1;
   const double sceneSeconds = settings.prebuilt ? 0.0 : secondsSince(sceneStart) - stats.geometry;
   Image pixels;
-  const bool traced = exposure.instants().empty()
-                          ? tracer.trace(settings.prebuilt ? *settings.prebuilt : built, pixels, stats)
-                          : tracer.trace(exposure.instants(), pixels, stats);
-  if (!traced) return 1;
+  if (!tracer.trace(instants, pixels, stats)) return 1;
   int bits = settings.render.pngDepth == 16 ? 16 : 8;
   TilePlacement placement{spec, settings.render.width, settings.render.height, rect->x0, rect->y0};
   const auto outputStart = Clock::now();

@@ -1,6 +1,6 @@
 // Motion blur: a picture whose samples see the scene at several instants of
-// its exposure (`--shutter S`, `--motion-steps K`, docs/guide.md "Motion
-// blur").
+// its exposure (`--shutter S`, `--motion-steps K`; docs/animation.md,
+// "Motion blur").
 //
 // A scene script may move anything with `clock`: objects, the camera, the
 // lights, the fog. Nothing of that can be interpolated between two clock
