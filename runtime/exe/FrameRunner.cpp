@@ -183,35 +183,6 @@ int renderFrames(const ImgCompiledScene &compiled, const SceneRunSettings &setti
   return 0;
 }
 
-int renderBlurredStill(const ImgCompiledScene &compiled, const SceneRunSettings &settings) {
-  FrameRunStats stats;
-  FrameTracer tracer(compiled, settings);
-  FrameScenes scenes(compiled, settings, tracer.warner());
-  ExposureScenes exposure;
-  const auto sceneStart = Clock::now();
-  if (!exposure.build(scenes, settings, settings.clock, settings.shutter, settings.motionSteps, stats)) return 1;
-  // The static objects' geometry, built once for every instant, is geometry.
-  const double sceneSeconds = secondsSince(sceneStart) - stats.geometry;
-  RenderOptions options = settings.render;
-  options.shaders = compiled.shaders;
-  std::string error;
-  RenderStats rs;
-  if (!compiled.tracer) error = "the compiled scene names no tracer variant";
-  if (!compiled.tracer || !renderWith(*compiled.tracer, exposure.instants(), options, error, &rs, tracer.warner())) {
-    reportSceneMessage(compiled, settings, 0, "error", error);
-    return 1;
-  }
-  if (settings.stats) {
-    std::ostream &out = diagStream(settings);
-    printStatTime(out, "scene", sceneSeconds);
-    printStatCount(out, "instants", uint64_t(exposure.instants().size()));
-    rs.buildSeconds += stats.geometry;
-    printRenderStats(out, rs);
-    printPeakMemory(out);
-  }
-  return 0;
-}
-
 int renderTile(const ImgCompiledScene &compiled, const SceneRunSettings &settings) {
   std::string error;
   const TileSpec spec = *settings.tile;

@@ -43,12 +43,6 @@ struct FrameRunStats {
 int renderFrames(const ImgCompiledScene &compiled, const SceneRunSettings &settings,
                  FrameRunStats *stats = nullptr);
 
-// A still whose exposure is blurred (settings.motionBlurred(), the scene
-// depending on clock): the scene is built at each instant of the exposure
-// centred on settings.clock (ExposureScenes), then rendered and written to
-// settings.render.output.
-int renderBlurredStill(const ImgCompiledScene &compiled, const SceneRunSettings &settings);
-
 // settings.tile set: renders the still and writes tile settings.tile of it as
 // a tile file (Tiles.h) to settings.render.output.
 int renderTile(const ImgCompiledScene &compiled, const SceneRunSettings &settings);

@@ -1,4 +1,5 @@
 #include "runtime/exe/SceneRunner.h"
+#include "runtime/exe/ExposureScenes.h"
 #include "runtime/exe/FrameRunner.h"
 #include "runtime/exe/StatsReport.h"
 #include "runtime/texture/SceneBitmaps.h"
@@ -174,42 +175,48 @@ bool buildCompiledScene(const ImgCompiledScene &compiled, const SceneRunSettings
 int runCompiledScene(const ImgCompiledScene &compiled, const SceneRunSettings &settings) {
   if (settings.frames > 0) return renderFrames(compiled, settings);
   if (settings.tile) return renderTile(compiled, settings);
-  if (settings.motionBlurred() && !sceneIsClockIndependent(compiled, settings))
-    return renderBlurredStill(compiled, settings);
   // IMAGINC_TIMING: the still's phases on the diagnostics stream, as
   // renderFrames prints an animation's.
   const bool timing = std::getenv("IMAGINC_TIMING") != nullptr;
   const auto start = std::chrono::steady_clock::now();
-  // A prebuilt scene is rendered where it is: copying 10,000 objects costs
-  // tens of milliseconds, a visible part of the JIT's time to first pixel.
-  Scene built;
-  if (!settings.prebuilt && !buildCompiledScene(compiled, settings, built)) return 1;
-  const auto sceneReady = std::chrono::steady_clock::now();
-  const Scene &scene = settings.prebuilt ? *settings.prebuilt : built;
-  RenderOptions options = settings.render;
-  options.shaders = compiled.shaders;
-  std::string error;
   auto warn = [&](uint32_t loc, const std::string &msg) {
     report(compiled, settings, loc, "warning", msg);
   };
+  // A prebuilt scene is rendered where it is: copying 10,000 objects costs
+  // tens of milliseconds, a visible part of the JIT's time to first pixel.
+  // A motion-blurred one is its exposure's instants (ExposureScenes.h).
+  Scene built;
+  FrameScenes frames(compiled, settings, warn);
+  ExposureScenes exposure;
+  FrameRunStats exposureStats;
+  const std::vector<SceneInstant> instants = stillInstants(compiled, settings, frames, exposure, built, exposureStats);
+  if (instants.empty()) return 1;
+  const auto sceneReady = std::chrono::steady_clock::now();
+  RenderOptions options = settings.render;
+  options.shaders = compiled.shaders;
+  std::string error;
   // The variant the module names (ImgCompiledScene::tracer): render() would
   // link every variant into the executable.
   if (!compiled.tracer) error = "the compiled scene names no tracer variant";
   RenderStats stats;
   const bool measured = timing || settings.stats;
-  if (!compiled.tracer || !renderWith(*compiled.tracer, scene, options, error, measured ? &stats : nullptr, warn)) {
+  if (!compiled.tracer || !renderWith(*compiled.tracer, instants, options, error, measured ? &stats : nullptr, warn)) {
     report(compiled, settings, 0, "error", error);
     return 1;
   }
+  // The static part of a blurred exposure, built once for its instants, is geometry.
+  const double sceneSeconds = std::chrono::duration<double>(sceneReady - start).count() - exposureStats.geometry;
+  stats.buildSeconds += exposureStats.geometry;
   if (settings.stats) {
     std::ostream &out = diagStream(settings);
-    if (!settings.prebuilt) printStatTime(out, "scene", std::chrono::duration<double>(sceneReady - start).count());
+    if (!settings.prebuilt) printStatTime(out, "scene", sceneSeconds);
+    if (instants.size() > 1) printStatCount(out, "instants", uint64_t(instants.size()));
     printRenderStats(out, stats);
     printPeakMemory(out);
   }
   if (timing) {
     using Ms = std::chrono::duration<double, std::milli>;
-    const double sceneMs = Ms(sceneReady - start).count();
+    const double sceneMs = sceneSeconds * 1e3;
     const double renderMs = Ms(std::chrono::steady_clock::now() - sceneReady).count();
     const double geometryMs = stats.buildSeconds * 1e3, traceMs = stats.renderSeconds * 1e3;
     std::ostringstream line;
