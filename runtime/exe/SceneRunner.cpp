@@ -31,6 +31,9 @@ void report(const ImgCompiledScene &compiled, const SceneRunSettings &settings, 
   std::ostream &out = diagStream(settings);
   std::string where = describeLocation(compiled, locId);
   if (where.empty() && compiled.scene_name) where = compiled.scene_name;
+  if (settings.reportedWarnings && severity == "warning" &&
+      !settings.reportedWarnings->insert(where + "\n" + std::string(message)).second)
+    return;
   if (!where.empty()) out << where << ": ";
   out << severity << ": " << message << "\n";
 }
@@ -125,6 +128,7 @@ SceneRunSettings sceneRunSettings(const RenderArgs &args) {
   s.stats = args.stats;
   s.shutter = args.shutter;
   s.motionSteps = args.motionSteps;
+  s.reportedWarnings = std::make_shared<std::set<std::string>>();
   if (const char *full = std::getenv("IMAGINC_FULL_FRAMES")) s.replayStatic = std::string_view(full) != "1";
   return s;
 }

@@ -13,7 +13,9 @@
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace imagin {
@@ -51,6 +53,10 @@ struct SceneRunSettings {
   double shutter = 0;
   int motionSteps = 1;
   bool motionBlurred() const { return shutter > 0 && motionSteps > 1; }
+  // The warnings reported so far (where, and the text), shared by the copies
+  // of these settings: a run reports each warning once, however many scenes
+  // it builds (frames, the instants of an exposure). Null: all of them.
+  std::shared_ptr<std::set<std::string>> reportedWarnings;
 };
 
 // The settings a command line asks for (output: as given, maybe empty).
