@@ -158,11 +158,9 @@ private:
     // or a motion-blurred exposure's instants, built as a single render
     // builds them (so the last picture is that render's, pixel for pixel).
     settings.prebuilt = compiled->staticScene();
-    Scene built;
-    FrameScenes frames(descriptor, settings, warn);
-    ExposureScenes exposure;
+    StillScenes still(descriptor, settings, warn);
     FrameRunStats ignored;
-    const std::vector<SceneInstant> instants = stillInstants(descriptor, settings, frames, exposure, built, ignored);
+    const std::vector<SceneInstant> &instants = still.build(ignored);
     if (instants.empty()) return 1;
     const int width = settings.render.width, height = settings.render.height;
     const int bits = settings.render.pngDepth == 16 ? 16 : 8;

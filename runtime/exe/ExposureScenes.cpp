@@ -31,16 +31,17 @@ bool ExposureScenes::build(FrameScenes &scenes, const SceneRunSettings &settings
   return true;
 }
 
-std::vector<SceneInstant> stillInstants(const ImgCompiledScene &compiled, const SceneRunSettings &settings,
-                                        FrameScenes &frames, ExposureScenes &exposure, Scene &built,
-                                        FrameRunStats &stats) {
-  if (settings.prebuilt) return {{settings.prebuilt, nullptr}};
-  if (settings.motionBlurred() && !sceneIsClockIndependent(compiled, settings)) {
-    if (!exposure.build(frames, settings, settings.clock, settings.shutter, settings.motionSteps, stats)) return {};
-    return exposure.instants();
+const std::vector<SceneInstant> &StillScenes::build(FrameRunStats &stats) {
+  instants_.clear();
+  if (settings_.prebuilt) {
+    instants_ = {{settings_.prebuilt, nullptr}};
+  } else if (settings_.motionBlurred() && !sceneIsClockIndependent(compiled_, settings_)) {
+    if (exposure_.build(frames_, settings_, settings_.clock, settings_.shutter, settings_.motionSteps, stats))
+      instants_ = exposure_.instants();
+  } else if (buildCompiledScene(compiled_, settings_, built_)) {
+    instants_ = {{&built_, nullptr}};
   }
-  if (!buildCompiledScene(compiled, settings, built)) return {};
-  return {{&built, nullptr}};
+  return instants_;
 }
 
 } // namespace imagin

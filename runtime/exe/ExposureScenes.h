@@ -36,13 +36,25 @@ private:
   std::vector<SceneInstant> instants_;
 };
 
-// The instants a still at settings.clock is rendered from: the prebuilt
-// scene; the exposure's, built by `exposure` over `frames`, when motion blur
-// is asked for and the scene depends on clock; else the scene built at the
-// clock into `built`. `frames`, `exposure` and `built` hold what the instants
-// point to. Empty after printing errors.
-std::vector<SceneInstant> stillInstants(const ImgCompiledScene &compiled, const SceneRunSettings &settings,
-                                        FrameScenes &frames, ExposureScenes &exposure, Scene &built,
-                                        FrameRunStats &stats);
+// What a still at settings.clock is rendered from, and what holds it: the
+// prebuilt scene; the exposure's instants when motion blur is asked for and
+// the scene depends on clock; else the scene built at the clock. `settings`
+// must outlive it (FrameScenes keeps a reference).
+class StillScenes {
+public:
+  StillScenes(const ImgCompiledScene &compiled, const SceneRunSettings &settings, SceneGeometry::Warn warn)
+      : compiled_(compiled), settings_(settings), frames_(compiled, settings, std::move(warn)) {}
+
+  // The instants; empty after printing errors. Valid while this lives.
+  const std::vector<SceneInstant> &build(FrameRunStats &stats);
+
+private:
+  const ImgCompiledScene &compiled_;
+  const SceneRunSettings &settings_;
+  FrameScenes frames_;        // the exposure's static geometry
+  ExposureScenes exposure_;
+  Scene built_;
+  std::vector<SceneInstant> instants_;
+};
 
 } // namespace imagin

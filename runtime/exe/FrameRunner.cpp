@@ -213,11 +213,9 @@ int renderTile(const ImgCompiledScene &compiled, const SceneRunSettings &setting
   FrameTracer tracer(compiled, tile);
   FrameRunStats stats;
   // The scene (or a blurred exposure's instants) as the whole still builds it.
-  Scene built;
-  FrameScenes scenes(compiled, settings, tracer.warner());
-  ExposureScenes exposure;
+  StillScenes still(compiled, settings, tracer.warner());
   const auto sceneStart = Clock::now();
-  const std::vector<SceneInstant> instants = stillInstants(compiled, settings, scenes, exposure, built, stats);
+  const std::vector<SceneInstant> &instants = still.build(stats);
   if (instants.empty()) return 1;
   const double sceneSeconds = settings.prebuilt ? 0.0 : secondsSince(sceneStart) - stats.geometry;
   Image pixels;

@@ -189,11 +189,9 @@ int runCompiledScene(const ImgCompiledScene &compiled, const SceneRunSettings &s
   // A prebuilt scene is rendered where it is: copying 10,000 objects costs
   // tens of milliseconds, a visible part of the JIT's time to first pixel.
   // A motion-blurred one is its exposure's instants (ExposureScenes.h).
-  Scene built;
-  FrameScenes frames(compiled, settings, warn);
-  ExposureScenes exposure;
+  StillScenes still(compiled, settings, warn);
   FrameRunStats exposureStats;
-  const std::vector<SceneInstant> instants = stillInstants(compiled, settings, frames, exposure, built, exposureStats);
+  const std::vector<SceneInstant> &instants = still.build(exposureStats);
   if (instants.empty()) return 1;
   const auto sceneReady = std::chrono::steady_clock::now();
   RenderOptions options = settings.render;
